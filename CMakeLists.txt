@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(tpg_explain VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release by default: the simulator and the interpreter are the product's speed.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TPGX_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(TPGX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TPGX_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TPGX_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+add_compile_options(-Wall -Wextra)
+if(TPGX_WERROR)
+  add_compile_options(-Werror)
+endif()
+# Bit-exact agreement with GEGELATI's doubles: never contract a*b+c into an FMA, never fast-math.
+add_compile_options(-ffp-contract=off -fno-fast-math)
+if(TPGX_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GRAPHVIZ REQUIRED IMPORTED_TARGET libcgraph libgvc)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 CONFIG REQUIRED)
+
+# Where the GEGELATI fixtures live (read in place, never copied).
+set(TPGX_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared specification folder")
+
+add_subdirectory(core)
+add_subdirectory(explain)
+add_subdirectory(render)
+add_subdirectory(webview)
+add_subdirectory(cli)
+if(TPGX_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(TPGX_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,44 @@
+#pragma once
+// How a subcommand plugs into tpg-explain: each cmd_*.cpp file defines one register function
+// that adds its CLI11 subcommand(s) and the function to run when chosen. main.cpp lists them.
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace tpgx::cli {
+
+// Exit statuses a script can test.
+enum ExitCode : int {
+  kOk = 0,
+  kFailure = 1,     // the work ran and its answer is "no" (verification failed, ...)
+  kBadInput = 2,    // a bad or missing file, field or argument
+  kInternal = 3,    // an unexpected error
+};
+
+struct Registry {
+  struct Entry {
+    CLI::App* app;
+    std::function<int()> run;
+  };
+  std::vector<Entry> entries;
+  // Adds a subcommand of `parent`; `run` is called when it is the one chosen.
+  CLI::App* add(CLI::App& parent, const std::string& name, const std::string& help,
+                std::function<int()> run) {
+    CLI::App* sub = parent.add_subcommand(name, help);
+    entries.push_back({sub, std::move(run)});
+    return sub;
+  }
+  // Binds the function of an already created subcommand (for late-bound option storage).
+  void bind(CLI::App* app, std::function<int()> run) {
+    for (auto& e : entries)
+      if (e.app == app) e.run = std::move(run);
+  }
+};
+
+// One function per command family (cmd_*.cpp).
+void register_forest_commands(CLI::App& app, Registry& registry);
+void register_bench_commands(CLI::App& app, Registry& registry);
+
+}  // namespace tpgx::cli

@@ -1,0 +1,4 @@
+# core/ knows nothing of explain, render, webview or cli (docs/architecture.md).
+add_subdirectory(util)
+add_subdirectory(forest)
+add_subdirectory(tpg)

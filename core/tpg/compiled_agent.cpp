@@ -1,0 +1,59 @@
+#include "core/tpg/compiled_agent.hpp"
+
+#include "core/tpg/program_analysis.hpp"
+
+namespace tpgx::tpg {
+
+CompiledAgent compile_agent(const Agent& agent) {
+  CompiledAgent c;
+  const std::vector<Opcode> ops = instruction_opcodes(agent);
+  c.nb_registers = static_cast<std::uint32_t>(agent.nb_registers);
+  c.observation_size = static_cast<std::uint32_t>(agent.observation_size);
+  c.observation_base = c.nb_registers;
+  const std::uint32_t const_base = c.observation_base + c.observation_size;
+  const std::uint32_t nconst = static_cast<std::uint32_t>(agent.nb_constants);
+
+  for (std::size_t p = 0; p < agent.programs.size(); ++p) {
+    const Program& prog = agent.programs[p];
+    const ProgramAnalysis analysis = analyse_program(agent, prog);
+    const std::uint32_t pool_offset = const_base + static_cast<std::uint32_t>(c.constant_pool.size());
+    c.constant_pool.insert(c.constant_pool.end(), prog.constants.begin(), prog.constants.end());
+    ExecProgram ep{static_cast<std::uint32_t>(c.lines.size()), 0,
+                   static_cast<std::uint32_t>(c.read_pool.size()),
+                   static_cast<std::uint32_t>(analysis.read_set.size()),
+                   static_cast<std::uint32_t>(prog.lines.size())};
+    auto resolve = [&](const Operand& o) -> std::uint32_t {
+      switch (o.source) {
+        case kRegisters: return o.location % c.nb_registers;
+        case kConstants: return pool_offset + o.location % nconst;
+        default: return c.observation_base + o.location % c.observation_size;
+      }
+    };
+    for (std::size_t l = 0; l < prog.lines.size(); ++l) {
+      if (!analysis.effective[l]) continue;
+      const Line& line = prog.lines[l];
+      const Opcode op = ops[line.instruction];
+      const std::uint32_t a = resolve(line.operands[0]);
+      const std::uint32_t b = opcode_arity(op) > 1 ? resolve(line.operands[1]) : a;
+      c.lines.push_back({op, line.destination, a, b});
+    }
+    ep.line_count = static_cast<std::uint32_t>(c.lines.size()) - ep.first_line;
+    c.read_pool.insert(c.read_pool.end(), analysis.read_set.begin(), analysis.read_set.end());
+    c.programs.push_back(ep);
+  }
+  for (const Team& team : agent.teams) {
+    c.teams.push_back({static_cast<std::uint32_t>(c.edges.size()),
+                       static_cast<std::uint32_t>(team.edges.size())});
+    for (const Edge& e : team.edges) {
+      const std::uint32_t dest =
+          e.destination.is_team() ? e.destination.index : (kActionBit | e.destination.index);
+      c.edges.push_back({e.program, dest});
+    }
+  }
+  for (const ActionVertex& a : agent.actions) c.action_ids.push_back(a.id);
+  c.roots = agent.roots;
+  c.memory_size = const_base + static_cast<std::uint32_t>(c.constant_pool.size());
+  return c;
+}
+
+}  // namespace tpgx::tpg

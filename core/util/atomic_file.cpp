@@ -1,0 +1,94 @@
+#include "core/util/atomic_file.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+namespace tpgx {
+namespace fs = std::filesystem;
+
+namespace {
+std::string unique_suffix() {
+  static thread_local std::mt19937_64 gen{std::random_device{}() ^
+                                          static_cast<std::uint64_t>(::getpid())};
+  std::ostringstream s;
+  s << ".tmp." << ::getpid() << "." << std::hex << gen();
+  return s.str();
+}
+
+[[noreturn]] void fail(const fs::path& path, const std::string& what) {
+  throw std::runtime_error(path.string() + ": " + what + ": " + std::strerror(errno));
+}
+}  // namespace
+
+void write_file_atomic(const fs::path& path, std::string_view content) {
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  const fs::path tmp = dir / (path.filename().string() + unique_suffix());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) fail(path, "cannot create temporary file");
+  const char* p = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int saved = errno;
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      errno = saved;
+      fail(path, "cannot write");
+    }
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    ::unlink(tmp.c_str());
+    fail(path, "cannot flush");
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int saved = errno;
+    ::unlink(tmp.c_str());
+    errno = saved;
+    fail(path, "cannot rename into place");
+  }
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open for reading");
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (in.bad()) throw std::runtime_error(path.string() + ": read error");
+  return s.str();
+}
+
+void write_directory_atomic(const fs::path& dir,
+                            const std::function<void(const fs::path&)>& fill) {
+  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+  std::string name = dir.filename().string();
+  if (name.empty()) name = dir.parent_path().filename().string();
+  const fs::path target = parent / name;
+  const fs::path tmp = parent / (name + unique_suffix());
+  fs::create_directories(tmp);
+  try {
+    fill(tmp);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+  const fs::path old = parent / (name + unique_suffix() + ".old");
+  std::error_code ec;
+  const bool had_old = fs::exists(target);
+  if (had_old) fs::rename(target, old);
+  fs::rename(tmp, target);
+  if (had_old) fs::remove_all(old, ec);
+}
+
+}  // namespace tpgx

@@ -1,0 +1,1 @@
+# webview/ layer: see docs/architecture.md
