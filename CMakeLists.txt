@@ -40,10 +40,14 @@ find_package(CLI11 CONFIG REQUIRED)
 # Where the GEGELATI fixtures live (read in place, never copied).
 set(TPGX_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared specification folder")
 
+# Developers may leave out layers while they work on lower ones (e.g. -DTPGX_SKIP_LAYERS=render;webview).
+set(TPGX_SKIP_LAYERS "" CACHE STRING "Layers (folders) to leave out of the build")
 add_subdirectory(core)
-add_subdirectory(explain)
-add_subdirectory(render)
-add_subdirectory(webview)
+foreach(layer explain render webview)
+  if(NOT layer IN_LIST TPGX_SKIP_LAYERS)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
 add_subdirectory(cli)
 if(TPGX_BUILD_TESTS)
   enable_testing()

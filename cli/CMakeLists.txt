@@ -1,5 +1,16 @@
 # cli/ wires the layers together into the tpg-explain command.
 file(GLOB TPGX_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# A layer's commands live in cmd_<layer>*.cpp; leave them out with the layer.
+foreach(layer ${TPGX_SKIP_LAYERS})
+  list(FILTER TPGX_CLI_SOURCES EXCLUDE REGEX "/cmd_${layer}[^/]*\\.cpp$")
+endforeach()
 add_executable(tpg-explain ${TPGX_CLI_SOURCES})
 target_compile_definitions(tpg-explain PRIVATE TPGX_VERSION="${PROJECT_VERSION}")
-target_link_libraries(tpg-explain PRIVATE tpgx_forest tpgx_util CLI11::CLI11 Threads::Threads)
+target_link_libraries(tpg-explain PRIVATE tpgx_forest tpgx_tpg tpgx_util CLI11::CLI11 Threads::Threads)
+# Later layers link here as they appear (explain, render, webview).
+target_link_libraries(tpg-explain PRIVATE tpgx_train)
+foreach(lib tpgx_explain tpgx_render tpgx_webview tpgx_ppo)
+  if(TARGET ${lib})
+    target_link_libraries(tpg-explain PRIVATE ${lib})
+  endif()
+endforeach()

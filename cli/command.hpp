@@ -37,7 +37,17 @@ struct Registry {
   }
 };
 
-// One function per command family (cmd_*.cpp).
+// A command family registers itself from its own cmd_*.cpp file, so adding a command touches
+// only that file:  static const CommandRegistrar kReg(40, register_trace_commands);
+// `order` fixes the order of commands in --help.
+using RegisterFn = void (*)(CLI::App&, Registry&);
+struct CommandRegistrar {
+  CommandRegistrar(int order, RegisterFn fn);
+};
+// Calls every registered function in order.
+void register_all_commands(CLI::App& app, Registry& registry);
+
+// Families registered explicitly by main.cpp (the first ones, which come first in --help).
 void register_forest_commands(CLI::App& app, Registry& registry);
 void register_bench_commands(CLI::App& app, Registry& registry);
 

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   Registry registry;
   register_forest_commands(app, registry);
   register_bench_commands(app, registry);
+  register_all_commands(app, registry);
 
   try {
     app.parse(argc, argv);

@@ -2,3 +2,4 @@
 add_subdirectory(util)
 add_subdirectory(forest)
 add_subdirectory(tpg)
+add_subdirectory(train)

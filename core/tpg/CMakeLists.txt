@@ -7,3 +7,12 @@ add_library(tpgx_tpg STATIC
   gegelati_dot.cpp)
 target_include_directories(tpgx_tpg PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tpgx_tpg PUBLIC tpgx_util nlohmann_json::nlohmann_json PRIVATE PkgConfig::GRAPHVIZ)
+
+# Evolution (GEGELATI's algorithm) lives beside the engine it evolves.
+target_sources(tpgx_tpg PRIVATE
+  evolution/params.cpp
+  evolution/program_mutation.cpp
+  evolution/archive.cpp
+  evolution/population.cpp
+  evolution/trainer.cpp)
+target_link_libraries(tpgx_tpg PUBLIC Threads::Threads)

@@ -1,0 +1,188 @@
+// `train` (TPG evolution with progress, checkpoints and resume) and `eval` (the study's metrics).
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "cli/agent_input.hpp"
+#include "cli/command.hpp"
+#include "cli/seed_range.hpp"
+#include "core/forest/config.hpp"
+#include "core/tpg/agent_file.hpp"
+#include "core/tpg/evolution/trainer.hpp"
+#include "core/train/forest_task.hpp"
+#include "core/util/atomic_file.hpp"
+
+namespace tpgx::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_interrupt(int) { g_stop = true; }
+
+struct TrainOptions {
+  std::string env, params, output, checkpoint_dir, algo = "tpg";
+  std::uint64_t seed = 0;
+  int generations = -1;
+  int threads = 0;
+  bool resume = false, json = false;
+};
+
+std::string format_duration(double s) {
+  char buf[32];
+  const long t = static_cast<long>(s + 0.5);
+  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
+  return buf;
+}
+
+int run_train(const TrainOptions& o) {
+  if (o.algo != "tpg") throw tpgx::ConfigError("--algo: '" + o.algo + "' is not available in this build");
+  if (o.params.empty()) throw tpgx::ConfigError("--params: required for --algo tpg");
+  const forest::ForestConfig env = forest::load_forest_config(o.env);
+  tpg::TrainParams params = tpg::load_train_params(o.params);
+  if (o.generations >= 0) params.nbGenerations = o.generations;
+  if (params.tpg.nbActions != 0 && params.tpg.nbActions != env.nb_actions)
+    throw tpgx::ConfigError(o.params + ": field 'mutation.tpg.nbActions': " + std::to_string(params.tpg.nbActions) +
+                      " does not match the environment's " + std::to_string(env.nb_actions) + " actions");
+  if (params.maxNbActionsPerEval > env.max_steps)
+    std::cerr << "note: maxNbActionsPerEval " << params.maxNbActionsPerEval << " > the environment's max_steps "
+              << env.max_steps << ": episodes end at " << env.max_steps << "\n";
+  tpg::TrainerSetup setup;
+  setup.params = params;
+  setup.make_environment = train::forest_environment_factory(env);
+  setup.run_seed = o.seed;
+  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  setup.threads = o.threads > 0 ? o.threads : (params.nbThreads > 0 ? params.nbThreads : hw);
+  setup.environment_description = forest::forest_config_to_json(env);
+  tpg::Trainer trainer(setup);
+
+  std::filesystem::path checkpoint;
+  if (!o.checkpoint_dir.empty()) {
+    std::filesystem::create_directories(o.checkpoint_dir);
+    checkpoint = std::filesystem::path(o.checkpoint_dir) / "checkpoint.cbor";
+    if (o.resume && std::filesystem::exists(checkpoint)) {
+      trainer.load_checkpoint(checkpoint);
+      std::cerr << "resumed from " << checkpoint.string() << " after generation " << trainer.generation() << "\n";
+    }
+  } else if (o.resume) {
+    throw tpgx::ConfigError("--resume: needs --checkpoint DIR");
+  }
+
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  const bool tty = ::isatty(STDERR_FILENO);
+  const auto start = std::chrono::steady_clock::now();
+  const int first = trainer.generation();
+  while (trainer.generation() < params.nbGenerations && !g_stop) {
+    const tpg::GenerationReport r = trainer.run_generation();
+    if (!checkpoint.empty()) trainer.save_checkpoint(checkpoint);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const int done_here = trainer.generation() - first;
+    const double remaining = elapsed / done_here * (params.nbGenerations - trainer.generation());
+    const double steps_per_s = r.seconds > 0 ? static_cast<double>(r.env_steps) / r.seconds : 0;
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "gen %d/%d  best %.3f  mean %.3f  min %.3f  kept %.3f  %.0f steps/s  elapsed %s  left %s",
+                  r.generation + 1, params.nbGenerations, r.best_score, r.mean_score, r.min_score,
+                  r.best_ever, steps_per_s, format_duration(elapsed).c_str(),
+                  format_duration(remaining).c_str());
+    if (tty) std::cerr << "\r\033[K" << line << std::flush;
+    else std::cerr << line << "\n";
+    if (o.json) {
+      nlohmann::json j = {{"generation", r.generation}, {"best", r.best_score}, {"mean", r.mean_score},
+                          {"min", r.min_score}, {"kept_best", r.best_ever}, {"env_steps", r.env_steps},
+                          {"seconds", r.seconds}, {"steps_per_second", steps_per_s},
+                          {"roots", r.nb_roots}, {"teams", r.nb_teams}, {"programs", r.nb_programs},
+                          {"threads", setup.threads}, {"elapsed", elapsed}};
+      std::cout << j.dump() << std::endl;
+    }
+  }
+  if (tty) std::cerr << "\n";
+  if (g_stop) {
+    std::cerr << "interrupted after generation " << trainer.generation()
+              << (checkpoint.empty() ? " (no --checkpoint: nothing saved)\n"
+                                     : "; resume with --checkpoint " + o.checkpoint_dir + " --resume\n");
+    return 130;
+  }
+  const tpg::Agent agent = trainer.best_agent();
+  tpg::save_agent(agent, o.output);
+  std::cerr << "wrote " << o.output << ": score " << trainer.best_score() << ", " << agent.teams.size()
+            << " teams, " << agent.programs.size() << " programs\n";
+  return kOk;
+}
+
+struct EvalOptions {
+  std::string agent, env, seeds = "0..99", episodes_csv;
+  int root = 0, threads = 0;
+  bool json = false;
+};
+
+int run_eval(const EvalOptions& o) {
+  const tpg::Agent agent = load_agent_argument(o.agent);
+  const forest::ForestConfig env = forest::load_forest_config(o.env);
+  if (agent.observation_size != env.n_lidar_beams)
+    throw tpgx::ConfigError(o.agent + ": the agent reads " + std::to_string(agent.observation_size) +
+                      " values but " + o.env + " has " + std::to_string(env.n_lidar_beams) + " beams");
+  const SeedRange seeds = parse_seed_range(o.seeds);
+  if (o.root < 0 || static_cast<std::size_t>(o.root) >= agent.roots.size())
+    throw tpgx::ConfigError("--root: " + std::to_string(o.root) + " does not exist");
+  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const train::EvalSummary s =
+      train::evaluate(env, seeds.first, seeds.last, train::agent_policy(agent, static_cast<std::size_t>(o.root)), threads);
+  if (!o.episodes_csv.empty()) {
+    std::ostringstream csv;
+    csv << "seed,outcome,final_y,steps,tpg_score\n";
+    for (const auto& e : s.episodes)
+      csv << e.seed << "," << forest::outcome_name(e.outcome) << "," << e.final_y << "," << e.steps << ","
+          << e.tpg_score << "\n";
+    write_file_atomic(o.episodes_csv, csv.str());
+  }
+  if (o.json) {
+    nlohmann::json j = train::eval_summary_to_json(s);
+    j["agent"] = o.agent;
+    j["env"] = o.env;
+    j["seeds"] = {seeds.first, seeds.last};
+    std::cout << j.dump(1) << "\n";
+    return kOk;
+  }
+  std::printf("episodes: %zu (seeds %llu..%llu)\n", s.episodes.size(),
+              static_cast<unsigned long long>(seeds.first), static_cast<unsigned long long>(seeds.last));
+  std::printf("goals: %d collisions: %d truncations: %d\n", s.goals, s.collisions, s.truncations);
+  std::printf("accuracy: %.1f%% distance: %.2f m\n", 100.0 * s.accuracy, s.mean_final_y);
+  return kOk;
+}
+
+void register_train_commands(CLI::App& app, Registry& registry) {
+  auto t = std::make_shared<TrainOptions>();
+  CLI::App* train = registry.add(app, "train", "Train an agent on a drone forest", [t] { return run_train(*t); });
+  train->add_option("--algo", t->algo, "tpg (default)");
+  train->add_option("--env", t->env, "environment config JSON")->required()->check(CLI::ExistingFile);
+  train->add_option("--params", t->params, "GEGELATI params.json")->check(CLI::ExistingFile);
+  train->add_option("--seed", t->seed, "run seed")->required();
+  train->add_option("-o,--output", t->output, "agent file to write")->required();
+  train->add_option("--generations", t->generations, "override nbGenerations");
+  train->add_option("--threads", t->threads, "worker threads (default: params nbThreads, else all cores)");
+  train->add_option("--checkpoint", t->checkpoint_dir, "folder for the per-generation checkpoint");
+  train->add_flag("--resume", t->resume, "continue from the checkpoint in --checkpoint");
+  train->add_flag("--json", t->json, "one JSON object per generation on stdout");
+
+  auto e = std::make_shared<EvalOptions>();
+  CLI::App* eval = registry.add(app, "eval", "The study's metrics of an agent over a seed range", [e] { return run_eval(*e); });
+  eval->add_option("AGENT", e->agent, "agent JSON or GEGELATI .dot file")->required()->check(CLI::ExistingFile);
+  eval->add_option("--env", e->env, "environment config JSON")->required()->check(CLI::ExistingFile);
+  eval->add_option("--seeds", e->seeds, "forest seeds A..B (default 0..99)");
+  eval->add_option("--root", e->root, "root index (default 0)");
+  eval->add_option("--threads", e->threads, "threads (default: all cores)");
+  eval->add_option("--episodes-csv", e->episodes_csv, "write one line per episode");
+  eval->add_flag("--json", e->json, "JSON output");
+}
+
+const CommandRegistrar kReg(30, register_train_commands);
+
+}  // namespace
+}  // namespace tpgx::cli

@@ -1,0 +1,105 @@
+#include "core/tpg/evolution/archive.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+
+#include "core/tpg/compiled_agent.hpp"
+#include "core/tpg/interpreter.hpp"
+
+namespace tpgx::tpg {
+
+std::vector<double> program_bids(const Agent& shape, const Program& program,
+                                 const std::vector<std::vector<double>>& observations) {
+  Agent one;
+  one.instruction_names = shape.instruction_names;
+  one.nb_registers = shape.nb_registers;
+  one.nb_constants = shape.nb_constants;
+  one.observation_size = shape.observation_size;
+  one.programs = {program};
+  const CompiledAgent c = compile_agent(one);
+  std::vector<double> memory(c.memory_size, 0.0);
+  std::copy(c.constant_pool.begin(), c.constant_pool.end(),
+            memory.begin() + c.observation_base + c.observation_size);
+  std::vector<double> bids;
+  bids.reserve(observations.size());
+  for (const auto& obs : observations) {
+    std::copy(obs.begin(), obs.end(), memory.begin() + c.observation_base);
+    bids.push_back(run_program(c, c.programs[0], memory.data()));
+  }
+  return bids;
+}
+
+void Archive::add(const std::vector<std::vector<double>>& observations,
+                  const std::vector<ArchiveRecord>& records) {
+  if (capacity_ == 0) return;
+  const std::uint32_t base = static_cast<std::uint32_t>(observations_.size());
+  observations_.insert(observations_.end(), observations.begin(), observations.end());
+  for (ArchiveRecord r : records) {
+    r.observation += base;
+    records_.push_back(r);
+  }
+  if (records_.size() > capacity_)
+    records_.erase(records_.begin(), records_.end() - static_cast<std::ptrdiff_t>(capacity_));
+  // Drop observations no record uses any more, keeping their order.
+  std::vector<std::uint32_t> remap(observations_.size(), UINT32_MAX);
+  for (const ArchiveRecord& r : records_) remap[r.observation] = 0;
+  std::vector<std::vector<double>> kept;
+  for (std::size_t i = 0; i < observations_.size(); ++i) {
+    if (remap[i] == UINT32_MAX) continue;
+    remap[i] = static_cast<std::uint32_t>(kept.size());
+    kept.push_back(std::move(observations_[i]));
+  }
+  observations_ = std::move(kept);
+  for (ArchiveRecord& r : records_) r.observation = remap[r.observation];
+}
+
+namespace {
+bool same_behaviour(double a, double b, double tolerance) {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+  if (std::isinf(a) || std::isinf(b)) return a == b;
+  return std::fabs(a - b) <= tolerance;
+}
+}  // namespace
+
+bool Archive::is_unique(const Agent& shape, const Program& program, double tolerance) const {
+  if (records_.empty()) return true;
+  const std::vector<double> bids = program_bids(shape, program, observations_);
+  std::map<std::uint64_t, bool> all_same;  // program uid -> every record matched so far
+  for (const ArchiveRecord& r : records_) {
+    auto [it, inserted] = all_same.emplace(r.program_uid, true);
+    if (it->second && !same_behaviour(bids[r.observation], r.bid, tolerance)) it->second = false;
+  }
+  for (const auto& [uid, same] : all_same)
+    if (same) return false;
+  return true;
+}
+
+nlohmann::json Archive::to_json() const {
+  nlohmann::json records = nlohmann::json::array();
+  for (const ArchiveRecord& r : records_) {
+    // Bids may be non-finite: store them as their bit pattern to round-trip exactly.
+    std::uint64_t bits;
+    static_assert(sizeof bits == sizeof r.bid);
+    std::memcpy(&bits, &r.bid, sizeof bits);
+    records.push_back({r.observation, r.program_uid, bits});
+  }
+  return {{"capacity", capacity_}, {"observations", observations_}, {"records", records}};
+}
+
+Archive Archive::from_json(const nlohmann::json& j) {
+  Archive a(j.at("capacity").get<std::size_t>());
+  a.observations_ = j.at("observations").get<std::vector<std::vector<double>>>();
+  for (const auto& r : j.at("records")) {
+    ArchiveRecord rec;
+    rec.observation = r.at(0).get<std::uint32_t>();
+    rec.program_uid = r.at(1).get<std::uint64_t>();
+    const std::uint64_t bits = r.at(2).get<std::uint64_t>();
+    std::memcpy(&rec.bid, &bits, sizeof bits);
+    a.records_.push_back(rec);
+  }
+  return a;
+}
+
+}  // namespace tpgx::tpg

@@ -1,0 +1,107 @@
+#include "core/tpg/evolution/params.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/util/json_config.hpp"
+
+namespace tpgx::tpg {
+
+int TrainParams::initial_roots(int nb_actions) const {
+  if (tpg.initNbRoots > 0) return tpg.initNbRoots;
+  return std::max(static_cast<int>(std::floor((1.0 - ratioDeletedRoots) * tpg.nbRoots)), nb_actions);
+}
+
+TrainParams train_params_from_json(const nlohmann::json& doc, const std::string& origin) {
+  TrainParams p;
+  JsonFields top(doc, origin);
+  constexpr int kBig = 1 << 30;
+  top.read("ratioDeletedRoots", p.ratioDeletedRoots, 0.0, 1.0);
+  top.read("nbGenerations", p.nbGenerations, 0, kBig);
+  top.read("nbIterationsPerPolicyEvaluation", p.nbIterationsPerPolicyEvaluation, 1, kBig);
+  top.read("maxNbActionsPerEval", p.maxNbActionsPerEval, 1, kBig);
+  top.read("maxNbEvaluationPerPolicy", p.maxNbEvaluationPerPolicy, 1, kBig);
+  top.read("nbRegisters", p.nbRegisters, 1, 256);
+  top.read("nbProgramConstant", p.nbProgramConstant, 0, 65535);
+  top.read("archiveSize", p.archiveSize, 0, kBig);
+  top.read("archivingProbability", p.archivingProbability, 0.0, 1.0);
+  top.read("nbThreads", p.nbThreads, 0, 1024);
+  top.read("doValidation", p.doValidation);
+  top.read("nbIterationsPerJob", p.nbIterationsPerJob, 1, kBig);
+  JsonFields mutation = top.object("mutation");
+  JsonFields tpg = mutation.object("tpg");
+  tpg.read("nbRoots", p.tpg.nbRoots, 1, kBig);
+  tpg.read("initNbRoots", p.tpg.initNbRoots, 0, kBig);
+  tpg.read("nbActions", p.tpg.nbActions, 0, kBig);
+  tpg.read("maxInitOutgoingEdges", p.tpg.maxInitOutgoingEdges, 2, 1 << 16);
+  tpg.read("maxOutgoingEdges", p.tpg.maxOutgoingEdges, 2, 1 << 16);
+  tpg.read("pEdgeDeletion", p.tpg.pEdgeDeletion, 0.0, 1.0);
+  tpg.read("pEdgeAddition", p.tpg.pEdgeAddition, 0.0, 1.0);
+  tpg.read("pProgramMutation", p.tpg.pProgramMutation, 0.0, 1.0);
+  tpg.read("pEdgeDestinationChange", p.tpg.pEdgeDestinationChange, 0.0, 1.0);
+  tpg.read("pEdgeDestinationIsAction", p.tpg.pEdgeDestinationIsAction, 0.0, 1.0);
+  tpg.read("forceProgramBehaviorChangeOnMutation", p.tpg.forceProgramBehaviorChangeOnMutation);
+  tpg.reject_unknown();
+  JsonFields prog = mutation.object("prog");
+  prog.read("maxProgramSize", p.prog.maxProgramSize, 1, 1 << 16);
+  prog.read("pDelete", p.prog.pDelete, 0.0, 1.0);
+  prog.read("pAdd", p.prog.pAdd, 0.0, 1.0);
+  prog.read("pMutate", p.prog.pMutate, 0.0, 1.0);
+  prog.read("pSwap", p.prog.pSwap, 0.0, 1.0);
+  prog.read("pConstantMutation", p.prog.pConstantMutation, 0.0, 1.0);
+  prog.read("minConstValue", p.prog.minConstValue, -1e12, 1e12);
+  prog.read("maxConstValue", p.prog.maxConstValue, -1e12, 1e12);
+  prog.read("pNewProgram", p.prog.pNewProgram, 0.0, 1.0);
+  prog.reject_unknown();
+  mutation.reject_unknown();
+  top.reject_unknown();
+  if (p.prog.minConstValue > p.prog.maxConstValue)
+    throw ConfigError(origin + ": field 'mutation.prog.minConstValue': greater than maxConstValue");
+  if (p.tpg.maxInitOutgoingEdges > p.tpg.maxOutgoingEdges)
+    throw ConfigError(origin + ": field 'mutation.tpg.maxInitOutgoingEdges': greater than maxOutgoingEdges");
+  return p;
+}
+
+TrainParams load_train_params(const std::filesystem::path& path) {
+  return train_params_from_json(load_json_file(path), path.string());
+}
+
+nlohmann::json train_params_to_json(const TrainParams& p) {
+  return {
+      {"ratioDeletedRoots", p.ratioDeletedRoots},
+      {"nbGenerations", p.nbGenerations},
+      {"nbIterationsPerPolicyEvaluation", p.nbIterationsPerPolicyEvaluation},
+      {"maxNbActionsPerEval", p.maxNbActionsPerEval},
+      {"maxNbEvaluationPerPolicy", p.maxNbEvaluationPerPolicy},
+      {"nbRegisters", p.nbRegisters},
+      {"nbProgramConstant", p.nbProgramConstant},
+      {"archiveSize", p.archiveSize},
+      {"archivingProbability", p.archivingProbability},
+      {"doValidation", p.doValidation},
+      {"nbIterationsPerJob", p.nbIterationsPerJob},
+      {"mutation",
+       {{"tpg",
+         {{"nbRoots", p.tpg.nbRoots},
+          {"initNbRoots", p.tpg.initNbRoots},
+          {"nbActions", p.tpg.nbActions},
+          {"maxInitOutgoingEdges", p.tpg.maxInitOutgoingEdges},
+          {"maxOutgoingEdges", p.tpg.maxOutgoingEdges},
+          {"pEdgeDeletion", p.tpg.pEdgeDeletion},
+          {"pEdgeAddition", p.tpg.pEdgeAddition},
+          {"pProgramMutation", p.tpg.pProgramMutation},
+          {"pEdgeDestinationChange", p.tpg.pEdgeDestinationChange},
+          {"pEdgeDestinationIsAction", p.tpg.pEdgeDestinationIsAction},
+          {"forceProgramBehaviorChangeOnMutation", p.tpg.forceProgramBehaviorChangeOnMutation}}},
+        {"prog",
+         {{"maxProgramSize", p.prog.maxProgramSize},
+          {"pDelete", p.prog.pDelete},
+          {"pAdd", p.prog.pAdd},
+          {"pMutate", p.prog.pMutate},
+          {"pSwap", p.prog.pSwap},
+          {"pConstantMutation", p.prog.pConstantMutation},
+          {"minConstValue", p.prog.minConstValue},
+          {"maxConstValue", p.prog.maxConstValue},
+          {"pNewProgram", p.prog.pNewProgram}}}}}};
+}
+
+}  // namespace tpgx::tpg

@@ -1,0 +1,62 @@
+#pragma once
+// Evolution parameters with GEGELATI's names and defaults; loads the study's params.json
+// (JSON with // comments, nested "mutation": {"tpg", "prog"}) unchanged.
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace tpgx::tpg {
+
+struct TpgMutationParams {
+  int nbRoots = 100;
+  int initNbRoots = 0;  // 0: max(floor((1 - ratioDeletedRoots) * nbRoots), nbActions)
+  int nbActions = 0;    // set from the environment when 0
+  int maxInitOutgoingEdges = 3;
+  int maxOutgoingEdges = 5;
+  double pEdgeDeletion = 0.7;
+  double pEdgeAddition = 0.7;
+  double pProgramMutation = 0.2;
+  double pEdgeDestinationChange = 0.1;
+  double pEdgeDestinationIsAction = 0.5;
+  bool forceProgramBehaviorChangeOnMutation = false;
+};
+
+struct ProgramMutationParams {
+  int maxProgramSize = 96;
+  double pDelete = 0.5;
+  double pAdd = 0.5;
+  double pMutate = 1.0;
+  double pSwap = 1.0;
+  double pConstantMutation = 0.5;
+  double minConstValue = -100;
+  double maxConstValue = 100;
+  double pNewProgram = 0.0;
+};
+
+struct TrainParams {
+  double ratioDeletedRoots = 0.5;
+  int nbGenerations = 500;
+  int nbIterationsPerPolicyEvaluation = 5;
+  int maxNbActionsPerEval = 1000;
+  int maxNbEvaluationPerPolicy = 1000;
+  int nbRegisters = 8;
+  int nbProgramConstant = 0;
+  int archiveSize = 50;
+  double archivingProbability = 0.05;
+  int nbThreads = 0;  // 0: hardware threads (never stored in agents: results do not depend on it)
+  bool doValidation = false;
+  int nbIterationsPerJob = 1;  // accepted for compatibility (AdversarialLearningAgent only)
+  TpgMutationParams tpg;
+  ProgramMutationParams prog;
+
+  int initial_roots(int nb_actions) const;
+};
+
+// Throws tpgx::ConfigError naming the file and the key (unknown keys are errors).
+TrainParams train_params_from_json(const nlohmann::json& doc, const std::string& origin);
+TrainParams load_train_params(const std::filesystem::path& path);
+// GEGELATI's layout; round-trips through train_params_from_json.
+nlohmann::json train_params_to_json(const TrainParams& params);
+
+}  // namespace tpgx::tpg

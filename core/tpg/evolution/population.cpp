@@ -1,0 +1,226 @@
+#include "core/tpg/evolution/population.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "core/tpg/agent_file.hpp"
+
+namespace tpgx::tpg {
+
+namespace {
+std::uint32_t pick(Rng& rng, std::size_t n) {
+  return static_cast<std::uint32_t>(rng.below(static_cast<std::uint64_t>(n)));
+}
+// Bounded: a program the archive keeps rejecting is accepted after this many re-mutations.
+constexpr int kMaxUniquenessAttempts = 50;
+}  // namespace
+
+ProgramShape Population::shape() const {
+  return {static_cast<int>(graph.instruction_names.size()), graph.nb_registers, graph.nb_constants,
+          graph.observation_size};
+}
+
+std::vector<std::uint32_t> Population::root_teams() const {
+  std::vector<char> incoming(graph.teams.size(), 0);
+  for (const Team& t : graph.teams)
+    for (const Edge& e : t.edges)
+      if (e.destination.is_team()) incoming[e.destination.index] = 1;
+  std::vector<std::uint32_t> roots;
+  for (std::uint32_t i = 0; i < graph.teams.size(); ++i)
+    if (!incoming[i]) roots.push_back(i);
+  return roots;
+}
+
+std::uint32_t Population::add_team(Team team) {
+  graph.teams.push_back(std::move(team));
+  teams.push_back({next_uid++, 0.0, 0});
+  return static_cast<std::uint32_t>(graph.teams.size() - 1);
+}
+
+std::uint32_t Population::add_program(Program program) {
+  graph.programs.push_back(std::move(program));
+  program_uids.push_back(next_uid++);
+  return static_cast<std::uint32_t>(graph.programs.size() - 1);
+}
+
+int Population::team_of_uid(std::uint64_t uid) const {
+  for (std::size_t i = 0; i < teams.size(); ++i)
+    if (teams[i].uid == uid) return static_cast<int>(i);
+  return -1;
+}
+
+void Population::remove_teams(const std::vector<std::uint32_t>& doomed) {
+  std::vector<char> remove(graph.teams.size(), 0);
+  for (std::uint32_t t : doomed) remove[t] = 1;
+  std::vector<std::uint32_t> team_map(graph.teams.size(), UINT32_MAX);
+  std::vector<Team> kept_teams;
+  std::vector<TeamRecord> kept_records;
+  for (std::size_t i = 0; i < graph.teams.size(); ++i) {
+    if (remove[i]) continue;
+    team_map[i] = static_cast<std::uint32_t>(kept_teams.size());
+    kept_teams.push_back(std::move(graph.teams[i]));
+    kept_records.push_back(teams[i]);
+  }
+  std::vector<char> used(graph.programs.size(), 0);
+  for (Team& t : kept_teams)
+    for (Edge& e : t.edges) {
+      used[e.program] = 1;
+      if (e.destination.is_team()) e.destination.index = team_map[e.destination.index];
+    }
+  std::vector<std::uint32_t> program_map(graph.programs.size(), UINT32_MAX);
+  std::vector<Program> kept_programs;
+  std::vector<std::uint64_t> kept_uids;
+  for (std::size_t i = 0; i < graph.programs.size(); ++i) {
+    if (!used[i]) continue;
+    program_map[i] = static_cast<std::uint32_t>(kept_programs.size());
+    kept_programs.push_back(std::move(graph.programs[i]));
+    kept_uids.push_back(program_uids[i]);
+  }
+  for (Team& t : kept_teams)
+    for (Edge& e : t.edges) e.program = program_map[e.program];
+  graph.teams = std::move(kept_teams);
+  teams = std::move(kept_records);
+  graph.programs = std::move(kept_programs);
+  program_uids = std::move(kept_uids);
+}
+
+nlohmann::json Population::to_json() const {
+  Agent copy = graph;
+  copy.roots = compute_roots(copy);
+  nlohmann::json records = nlohmann::json::array();
+  for (const TeamRecord& r : teams) records.push_back({r.uid, r.score_sum, r.evaluations});
+  return {{"graph", agent_to_json(copy)}, {"teams", records}, {"program_uids", program_uids},
+          {"next_uid", next_uid}};
+}
+
+Population Population::from_json(const nlohmann::json& j) {
+  Population p;
+  p.graph = agent_from_json(j.at("graph"), "checkpoint graph");
+  for (const auto& r : j.at("teams"))
+    p.teams.push_back({r.at(0).get<std::uint64_t>(), r.at(1).get<double>(), r.at(2).get<int>()});
+  p.program_uids = j.at("program_uids").get<std::vector<std::uint64_t>>();
+  p.next_uid = j.at("next_uid").get<std::uint64_t>();
+  return p;
+}
+
+Population initial_population(const TrainParams& params, const std::vector<std::string>& labels,
+                              int observation_size, Rng& rng) {
+  Population pop;
+  pop.graph.instruction_names = study_instruction_names();
+  pop.graph.nb_registers = params.nbRegisters;
+  pop.graph.nb_constants = params.nbProgramConstant;
+  pop.graph.observation_size = observation_size;
+  const int nb_actions = static_cast<int>(labels.size());
+  for (int a = 0; a < nb_actions; ++a) pop.graph.actions.push_back({a, labels[static_cast<std::size_t>(a)]});
+  const ProgramShape shape = pop.shape();
+  const int nb_teams = params.initial_roots(nb_actions);
+  int next_action = 0;  // round robin first, so every action appears
+  for (int t = 0; t < nb_teams; ++t) {
+    const int max_edges = std::min(params.tpg.maxInitOutgoingEdges, nb_actions);
+    const int nb_edges = std::max(1, std::min(nb_actions, 2 + static_cast<int>(pick(rng, static_cast<std::size_t>(std::max(1, max_edges - 1))))));
+    std::set<int> used;
+    Team team;
+    while (static_cast<int>(team.edges.size()) < nb_edges) {
+      int action = next_action < nb_actions ? next_action++ : static_cast<int>(pick(rng, static_cast<std::size_t>(nb_actions)));
+      if (used.count(action)) continue;
+      used.insert(action);
+      const std::uint32_t prog = pop.add_program(random_program(shape, params.prog, rng));
+      team.edges.push_back({prog, {VertexRef::kAction, static_cast<std::uint32_t>(action)}});
+    }
+    pop.add_team(std::move(team));
+  }
+  return pop;
+}
+
+namespace {
+
+Program unique_mutation(const Population& pop, const Program& source, const TrainParams& params,
+                        const Archive& archive, Rng& rng) {
+  const ProgramShape shape = pop.shape();
+  Program prog = source;
+  for (int attempt = 0; attempt < kMaxUniquenessAttempts; ++attempt) {
+    mutate_program(prog, shape, params.prog, rng);
+    if (archive.is_unique(pop.graph, prog)) break;
+  }
+  return prog;
+}
+
+void mutate_team(Population& pop, std::uint32_t child, const std::vector<std::uint32_t>& preexisting,
+                 const TrainParams& params, const Archive& archive, Rng& rng) {
+  const auto& tp = params.tpg;
+  // Deletions: the first is certain above two edges, further ones geometric.
+  {
+    auto& edges = pop.graph.teams[child].edges;
+    bool first = true;
+    while (edges.size() > 2 && (first || rng.chance(tp.pEdgeDeletion))) {
+      edges.erase(edges.begin() + pick(rng, edges.size()));
+      first = false;
+    }
+  }
+  // Additions: the first is certain below maxOutgoingEdges, further ones geometric; each copies
+  // an edge of another team.
+  {
+    bool first = true;
+    while (static_cast<int>(pop.graph.teams[child].edges.size()) < tp.maxOutgoingEdges &&
+           pop.graph.teams.size() > 1 && (first || rng.chance(tp.pEdgeAddition))) {
+      first = false;
+      std::uint32_t other = pick(rng, pop.graph.teams.size() - 1);
+      if (other >= child) ++other;
+      const auto& donor = pop.graph.teams[other].edges;
+      if (donor.empty()) continue;
+      const Edge copied = donor[pick(rng, donor.size())];
+      pop.graph.teams[child].edges.push_back(copied);
+    }
+  }
+  // Program mutations: at least one edge gets a copied, mutated program; only such an edge may
+  // change destination.
+  const std::size_t n = pop.graph.teams[child].edges.size();
+  std::vector<char> mutate(n, 0);
+  bool any = false;
+  while (!any) {
+    for (std::size_t e = 0; e < n; ++e)
+      if (rng.chance(tp.pProgramMutation)) mutate[e] = 1, any = true;
+  }
+  for (std::size_t e = 0; e < n; ++e) {
+    if (!mutate[e]) continue;
+    const Program source = pop.graph.programs[pop.graph.teams[child].edges[e].program];
+    Program fresh = params.prog.pNewProgram > 0 && rng.chance(params.prog.pNewProgram)
+                        ? random_program(pop.shape(), params.prog, rng)
+                        : unique_mutation(pop, source, params, archive, rng);
+    const std::uint32_t prog = pop.add_program(std::move(fresh));
+    Edge& edge = pop.graph.teams[child].edges[e];
+    edge.program = prog;
+    if (rng.chance(tp.pEdgeDestinationChange)) {
+      if (rng.chance(tp.pEdgeDestinationIsAction) || preexisting.empty()) {
+        edge.destination = {VertexRef::kAction, pick(rng, pop.graph.actions.size())};
+      } else {
+        // A team that existed before this generation's copies: the child has no incoming edge,
+        // so the graph stays acyclic.
+        edge.destination = {VertexRef::kTeam, preexisting[pick(rng, preexisting.size())]};
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void populate(Population& pop, const TrainParams& params, const Archive& archive, Rng& rng) {
+  const std::vector<std::uint32_t> parents = pop.root_teams();
+  if (parents.empty()) return;
+  std::vector<std::uint32_t> preexisting(pop.graph.teams.size());
+  for (std::uint32_t i = 0; i < preexisting.size(); ++i) preexisting[i] = i;
+  std::size_t nb_roots = parents.size();
+  // Bounded: children that point to roots turn them into inner teams, so progress can stall.
+  for (int tries = 0; nb_roots < static_cast<std::size_t>(params.tpg.nbRoots) &&
+                      tries < 20 * params.tpg.nbRoots;
+       ++tries) {
+    const std::uint32_t parent = parents[pick(rng, parents.size())];
+    Team copy = pop.graph.teams[parent];
+    const std::uint32_t child = pop.add_team(std::move(copy));
+    mutate_team(pop, child, preexisting, params, archive, rng);
+    // A child that points to a root team turns it into an inner team.
+    nb_roots = pop.root_teams().size();
+  }
+}
+
+}  // namespace tpgx::tpg

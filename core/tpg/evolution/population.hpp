@@ -1,0 +1,52 @@
+#pragma once
+// The evolving graph: the TPG itself (an Agent holding every team) plus, beside each team and
+// program, a stable uid and the team's evaluation record, so scores survive the compaction that
+// follows every removal.
+#include <cstdint>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/tpg/agent.hpp"
+#include "core/tpg/evolution/archive.hpp"
+#include "core/tpg/evolution/params.hpp"
+#include "core/tpg/evolution/program_mutation.hpp"
+#include "core/util/rng.hpp"
+
+namespace tpgx::tpg {
+
+struct TeamRecord {
+  std::uint64_t uid = 0;
+  double score_sum = 0.0;  // sum of all evaluation results so far
+  int evaluations = 0;
+  double score() const { return evaluations ? score_sum / evaluations : -1e300; }
+};
+
+struct Population {
+  Agent graph;                              // every team; graph.roots is recomputed when needed
+  std::vector<TeamRecord> teams;            // parallel to graph.teams
+  std::vector<std::uint64_t> program_uids;  // parallel to graph.programs
+  std::uint64_t next_uid = 1;
+
+  ProgramShape shape() const;
+  std::vector<std::uint32_t> root_teams() const;  // ascending team index
+  std::uint32_t add_team(Team team);
+  std::uint32_t add_program(Program program);
+  // Removes the given teams, then every program no edge uses; keeps relative order.
+  void remove_teams(const std::vector<std::uint32_t>& teams_to_remove);
+  int team_of_uid(std::uint64_t uid) const;  // -1 when gone
+
+  nlohmann::json to_json() const;
+  static Population from_json(const nlohmann::json& j);
+};
+
+// GEGELATI's initial graph: initNbRoots teams of 2..maxInitOutgoingEdges edges, each with a new
+// random program, to distinct actions, every action used at least once when possible.
+Population initial_population(const TrainParams& params, const std::vector<std::string>& action_labels,
+                              int observation_size, Rng& rng);
+
+// Step 1 of a generation: adds mutated copies of random root teams until there are nbRoots root
+// teams. New and mutated programs are re-mutated until the archive finds them unique.
+void populate(Population& pop, const TrainParams& params, const Archive& archive, Rng& rng);
+
+}  // namespace tpgx::tpg

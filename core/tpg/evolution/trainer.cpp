@@ -1,0 +1,262 @@
+#include "core/tpg/evolution/trainer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "core/tpg/compiled_agent.hpp"
+#include "core/tpg/decision.hpp"
+#include "core/util/atomic_file.hpp"
+#include "core/util/json_config.hpp"
+
+namespace tpgx::tpg {
+
+namespace {
+constexpr const char* kCheckpointFormat = "tpg-explain-checkpoint";
+constexpr int kCheckpointVersion = 1;
+// Stream tags keep the hashed streams of different purposes apart.
+enum StreamTag : std::uint64_t { kInitStream = 1, kPopulateStream = 2, kEvalStream = 3, kSeedStream = 4 };
+
+// Collects the raw bids of one decision, for the archive.
+struct BidRecorder {
+  std::vector<std::pair<std::uint32_t, double>>* out;
+  void on_team(std::uint32_t) {}
+  void on_program(std::uint32_t program, double raw) { out->emplace_back(program, raw); }
+  void on_edge(std::uint32_t, std::uint32_t, double) {}
+  void on_winner(std::uint32_t, std::uint32_t) {}
+};
+
+struct Job {
+  std::uint32_t team;
+  int iteration;
+};
+
+struct JobResult {
+  double score = 0;
+  std::uint64_t steps = 0;
+  // Reservoir sample of decisions: observation and the bids of every program it ran.
+  std::vector<std::vector<double>> observations;
+  std::vector<std::vector<std::pair<std::uint32_t, double>>> bids;
+};
+}  // namespace
+
+std::uint64_t training_seed(std::uint64_t run_seed, int generation, int iteration) {
+  return hash_seq({kSeedStream, run_seed, static_cast<std::uint64_t>(generation),
+                   static_cast<std::uint64_t>(iteration)}) |
+         (1ULL << 63);
+}
+
+Trainer::Trainer(TrainerSetup setup) : setup_(std::move(setup)), archive_(static_cast<std::size_t>(setup_.params.archiveSize)) {
+  auto env = setup_.make_environment();
+  std::vector<std::string> labels;
+  for (int a = 0; a < env->nb_actions(); ++a) labels.push_back(env->action_label(a));
+  Rng rng(hash_seq({kInitStream, setup_.run_seed}));
+  population_ = initial_population(setup_.params, labels, env->observation_size(), rng);
+}
+
+GenerationReport Trainer::run_generation() {
+  const auto start = std::chrono::steady_clock::now();
+  GenerationReport report;
+  report.generation = generation_;
+  Rng populate_rng(hash_seq({kPopulateStream, setup_.run_seed, static_cast<std::uint64_t>(generation_)}));
+  populate(population_, setup_.params, archive_, populate_rng);
+  evaluate(report);
+  decimate();
+  // Keep the best root until a root scores strictly higher or it is removed.
+  const auto roots = population_.root_teams();
+  int kept = population_.team_of_uid(best_uid_);
+  for (std::uint32_t r : roots) {
+    const TeamRecord& rec = population_.teams[r];
+    if (rec.evaluations == 0) continue;
+    if (kept < 0 || rec.score() > population_.teams[static_cast<std::size_t>(kept)].score()) {
+      kept = static_cast<int>(r);
+      best_generation_ = generation_;
+    }
+  }
+  if (kept >= 0) {
+    best_uid_ = population_.teams[static_cast<std::size_t>(kept)].uid;
+    best_score_ = population_.teams[static_cast<std::size_t>(kept)].score();
+  }
+  report.best_ever = best_score_;
+  report.nb_roots = static_cast<int>(population_.root_teams().size());
+  report.nb_teams = static_cast<int>(population_.graph.teams.size());
+  report.nb_programs = static_cast<int>(population_.graph.programs.size());
+  ++generation_;
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+void Trainer::evaluate(GenerationReport& report) {
+  const TrainParams& p = setup_.params;
+  const std::vector<std::uint32_t> roots = population_.root_teams();
+  std::vector<Job> jobs;
+  for (std::uint32_t r : roots) {
+    if (population_.teams[r].evaluations >= p.maxNbEvaluationPerPolicy) continue;
+    for (int i = 0; i < p.nbIterationsPerPolicyEvaluation; ++i) jobs.push_back({r, i});
+  }
+  const CompiledAgent compiled = compile_agent(population_.graph);
+  std::vector<JobResult> results(jobs.size());
+  const std::size_t reservoir =
+      (p.archiveSize > 0 && p.archivingProbability > 0 && !jobs.empty())
+          ? (static_cast<std::size_t>(p.archiveSize) + jobs.size() - 1) / jobs.size()
+          : 0;
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    auto env = setup_.make_environment();
+    DecisionState state(compiled);
+    std::vector<std::pair<std::uint32_t, double>> scratch;
+    for (std::size_t j = next++; j < jobs.size(); j = next++) {
+      const Job& job = jobs[j];
+      JobResult& out = results[j];
+      Rng rng(hash_seq({kEvalStream, setup_.run_seed, static_cast<std::uint64_t>(generation_),
+                        population_.teams[job.team].uid, static_cast<std::uint64_t>(job.iteration)}));
+      env->reset(training_seed(setup_.run_seed, generation_, job.iteration));
+      const VertexRef root{VertexRef::kTeam, job.team};
+      std::uint64_t step = 0;
+      bool done = false;
+      while (!done && step < static_cast<std::uint64_t>(p.maxNbActionsPerEval)) {
+        ++step;
+        // Reservoir sampling over the job's decisions (slot chosen before deciding).
+        std::size_t slot = SIZE_MAX;
+        if (reservoir > 0) {
+          if (step <= reservoir) slot = static_cast<std::size_t>(step - 1);
+          else if (const std::uint64_t k = rng.below(step); k < reservoir) slot = static_cast<std::size_t>(k);
+        }
+        Decision d;
+        if (slot == SIZE_MAX) {
+          d = decide(compiled, state, root, env->observation());
+        } else {
+          scratch.clear();
+          BidRecorder recorder{&scratch};
+          const double* obs = env->observation();
+          d = decide(compiled, state, root, obs, recorder);
+          if (slot >= out.observations.size()) {
+            out.observations.emplace_back(obs, obs + compiled.observation_size);
+            out.bids.push_back(scratch);
+          } else {
+            out.observations[slot].assign(obs, obs + compiled.observation_size);
+            out.bids[slot] = scratch;
+          }
+        }
+        done = env->step(d.action_id);
+      }
+      out.score = env->score();
+      out.steps = step;
+    }
+  };
+  const int threads = std::max(1, std::min<int>(setup_.threads, static_cast<int>(jobs.size())));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+
+  // Combine in job order: scores, steps, archive records.
+  std::vector<std::vector<double>> observations;
+  std::vector<ArchiveRecord> records;
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    TeamRecord& rec = population_.teams[jobs[j].team];
+    rec.score_sum += results[j].score;
+    rec.evaluations += 1;
+    report.env_steps += results[j].steps;
+    for (std::size_t s = 0; s < results[j].observations.size(); ++s) {
+      const std::uint32_t o = static_cast<std::uint32_t>(observations.size());
+      observations.push_back(std::move(results[j].observations[s]));
+      for (const auto& [program, bid] : results[j].bids[s])
+        records.push_back({o, population_.program_uids[program], bid});
+    }
+  }
+  archive_.add(observations, records);
+  double sum = 0, best = -1e300, worst = 1e300;
+  int counted = 0;
+  for (std::uint32_t r : roots) {
+    const TeamRecord& rec = population_.teams[r];
+    if (rec.evaluations == 0) continue;
+    sum += rec.score();
+    best = std::max(best, rec.score());
+    worst = std::min(worst, rec.score());
+    ++counted;
+  }
+  report.best_score = counted ? best : 0;
+  report.min_score = counted ? worst : 0;
+  report.mean_score = counted ? sum / counted : 0;
+}
+
+void Trainer::decimate() {
+  std::vector<std::uint32_t> roots = population_.root_teams();
+  std::stable_sort(roots.begin(), roots.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return population_.teams[a].score() < population_.teams[b].score();
+  });
+  std::size_t count = static_cast<std::size_t>(
+      std::floor(setup_.params.ratioDeletedRoots * setup_.params.tpg.nbRoots));
+  count = std::min(count, roots.empty() ? 0 : roots.size() - 1);
+  roots.resize(count);
+  population_.remove_teams(roots);
+}
+
+Agent Trainer::best_agent() const {
+  const int team = population_.team_of_uid(best_uid_);
+  if (team < 0) throw std::runtime_error("no evaluated root yet");
+  Agent agent = extract_policy(population_.graph, {VertexRef::kTeam, static_cast<std::uint32_t>(team)});
+  const TeamRecord& rec = population_.teams[static_cast<std::size_t>(team)];
+  agent.provenance = {
+      {"tool", "tpg-explain"},
+      {"method", "tpg-evolution"},
+      {"run_seed", setup_.run_seed},
+      {"params", train_params_to_json(setup_.params)},
+      {"environment", setup_.environment_description},
+      {"generations_run", generation_},
+      {"best_found_in_generation", best_generation_},
+      {"score", rec.score()},
+      {"evaluations", rec.evaluations},
+  };
+  return agent;
+}
+
+void Trainer::save_checkpoint(const std::filesystem::path& path) const {
+  nlohmann::json j = {
+      {"format", kCheckpointFormat},
+      {"version", kCheckpointVersion},
+      {"run_seed", setup_.run_seed},
+      {"params", train_params_to_json(setup_.params)},
+      {"environment", setup_.environment_description},
+      {"generation", generation_},
+      {"population", population_.to_json()},
+      {"archive", archive_.to_json()},
+      {"best_uid", best_uid_},
+      {"best_score", best_score_},
+      {"best_generation", best_generation_},
+  };
+  const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(j);
+  write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
+void Trainer::load_checkpoint(const std::filesystem::path& path) {
+  const std::string origin = path.string();
+  nlohmann::json j;
+  try {
+    const std::string bytes = read_file(path);
+    j = nlohmann::json::from_cbor(bytes);
+  } catch (const std::exception& e) {
+    throw ConfigError(origin + ": not a readable checkpoint: " + e.what());
+  }
+  try {
+    if (j.at("format") != kCheckpointFormat) throw ConfigError(origin + ": field 'format': not a tpg-explain checkpoint");
+    if (j.at("version") != kCheckpointVersion) throw ConfigError(origin + ": field 'version': unsupported checkpoint version");
+    if (j.at("run_seed") != setup_.run_seed) throw ConfigError(origin + ": field 'run_seed': the checkpoint was written with another --seed");
+    if (j.at("params") != train_params_to_json(setup_.params))
+      throw ConfigError(origin + ": field 'params': the checkpoint was written with other parameters");
+    if (j.at("environment") != setup_.environment_description)
+      throw ConfigError(origin + ": field 'environment': the checkpoint was written for another environment");
+    population_ = Population::from_json(j.at("population"));
+    archive_ = Archive::from_json(j.at("archive"));
+    generation_ = j.at("generation").get<int>();
+    best_uid_ = j.at("best_uid").get<std::uint64_t>();
+    best_score_ = j.at("best_score").get<double>();
+    best_generation_ = j.at("best_generation").get<int>();
+  } catch (const nlohmann::json::exception& e) {
+    throw ConfigError(origin + ": damaged checkpoint: " + e.what());
+  }
+}
+
+}  // namespace tpgx::tpg

@@ -1,0 +1,77 @@
+#pragma once
+// The generation loop (populate, evaluate, remove, keep the best) with N worker threads.
+// Deterministic: every (generation, root, iteration) evaluation has its own seed and random
+// stream derived by hashing, and results are combined in a fixed order, so the same run seed
+// gives the same agent at any thread count. A checkpoint after every generation lets a killed
+// run resume to the same final agent.
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/tpg/evolution/archive.hpp"
+#include "core/tpg/evolution/learning_environment.hpp"
+#include "core/tpg/evolution/params.hpp"
+#include "core/tpg/evolution/population.hpp"
+
+namespace tpgx::tpg {
+
+struct GenerationReport {
+  int generation = 0;
+  double best_score = 0, mean_score = 0, min_score = 0;  // over this generation's root teams
+  double best_ever = 0;                                  // the kept best root's score
+  std::uint64_t env_steps = 0;                           // environment steps this generation
+  double seconds = 0;                                    // wall time of this generation
+  int nb_roots = 0, nb_teams = 0, nb_programs = 0;
+};
+
+struct TrainerSetup {
+  TrainParams params;
+  EnvironmentFactory make_environment;
+  std::uint64_t run_seed = 0;
+  int threads = 1;
+  nlohmann::json environment_description;  // recorded in checkpoints and the agent's provenance
+};
+
+// Seed of the forest seen in iteration `iteration` of `generation`: the top bit is set, so it
+// never falls in an evaluation range of small seeds (e.g. 0..99).
+std::uint64_t training_seed(std::uint64_t run_seed, int generation, int iteration);
+
+class Trainer {
+ public:
+  explicit Trainer(TrainerSetup setup);
+
+  // Runs one generation (0-based index generation()). Returns its report.
+  GenerationReport run_generation();
+  int generation() const { return generation_; }  // generations completed
+
+  // The kept best root's policy, with provenance.
+  Agent best_agent() const;
+  double best_score() const { return best_score_; }
+
+  // Checkpoint: the complete state (CBOR), written atomically.
+  void save_checkpoint(const std::filesystem::path& path) const;
+  // Restores a checkpoint written with the same parameters, environment and run seed
+  // (throws tpgx::ConfigError otherwise).
+  void load_checkpoint(const std::filesystem::path& path);
+
+  const Population& population() const { return population_; }
+
+ private:
+  void evaluate(GenerationReport& report);
+  void decimate();
+
+  TrainerSetup setup_;
+  Population population_;
+  Archive archive_;
+  int generation_ = 0;
+  std::uint64_t best_uid_ = 0;
+  double best_score_ = -1e300;
+  int best_generation_ = -1;
+};
+
+}  // namespace tpgx::tpg

@@ -1,0 +1,62 @@
+// The study's params.json loads unchanged; unknown or ill-typed keys are errors naming the key.
+#include <gtest/gtest.h>
+
+#include "core/tpg/evolution/params.hpp"
+#include "core/util/json_config.hpp"
+
+namespace tpgx::tpg {
+namespace {
+
+std::string error_of(const std::string& text) {
+  try {
+    train_params_from_json(parse_json_text(text, "params.json"), "params.json");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Params, StudyBestSettingLoads) {
+  const TrainParams p = load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
+  EXPECT_EQ(p.tpg.nbRoots, 288);
+  EXPECT_EQ(p.nbGenerations, 250);
+  EXPECT_EQ(p.maxNbActionsPerEval, 1200);
+  EXPECT_EQ(p.nbRegisters, 16);
+  EXPECT_EQ(p.nbProgramConstant, 5);
+  EXPECT_DOUBLE_EQ(p.prog.minConstValue, -20);
+  EXPECT_DOUBLE_EQ(p.prog.maxConstValue, 50);
+  EXPECT_DOUBLE_EQ(p.prog.pMutate, 0.7);
+  EXPECT_DOUBLE_EQ(p.archivingProbability, 0.01);
+  EXPECT_EQ(p.archiveSize, 2000);
+  EXPECT_EQ(p.initial_roots(40), 144);
+}
+
+TEST(Params, DefaultsAreGegelatis) {
+  const TrainParams p = train_params_from_json(nlohmann::json::object(), "x");
+  EXPECT_EQ(p.tpg.nbRoots, 100);
+  EXPECT_EQ(p.nbRegisters, 8);
+  EXPECT_EQ(p.maxNbActionsPerEval, 1000);
+  EXPECT_DOUBLE_EQ(p.prog.pMutate, 1.0);
+  EXPECT_EQ(p.initial_roots(40), 50);
+}
+
+TEST(Params, ErrorsNameTheKey) {
+  EXPECT_NE(error_of(R"({"nbRoot": 3})").find("'nbRoot': unknown key"), std::string::npos);
+  EXPECT_NE(error_of(R"({"mutation": {"tpg": {"pEdgeAdition": 0.5}}})").find("'mutation.tpg.pEdgeAdition'"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"nbRegisters": "16"})").find("'nbRegisters': expected an integer"), std::string::npos);
+  EXPECT_NE(error_of(R"({"mutation": {"prog": {"pAdd": 1.5}}})").find("'mutation.prog.pAdd'"), std::string::npos);
+  EXPECT_NE(error_of(R"({"archiveSize": 10,})").find("not valid JSON"), std::string::npos);
+  EXPECT_EQ(error_of("// comment\n{\"nbRegisters\": 4 /* inline */}"), "");
+}
+
+TEST(Params, JsonRoundTrip) {
+  TrainParams p;
+  p.tpg.nbRoots = 17;
+  p.prog.maxConstValue = 3.5;
+  const TrainParams q = train_params_from_json(train_params_to_json(p), "x");
+  EXPECT_EQ(train_params_to_json(p), train_params_to_json(q));
+}
+
+}  // namespace
+}  // namespace tpgx::tpg

@@ -1,0 +1,6 @@
+tpgx_add_test(test_training
+  SOURCES test_training.cpp
+  LIBS tpgx_train
+  LABELS long)
+target_include_directories(test_training PRIVATE ${CMAKE_SOURCE_DIR})
+add_dependencies(test_training tpg-explain)

@@ -1,0 +1,164 @@
+// Training: deterministic at any thread count, improves on a tiny configuration, resumes from a
+// checkpoint to the same agent (also after SIGKILL of a real process), and eval is repeatable.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "core/forest/config.hpp"
+#include "core/tpg/agent_file.hpp"
+#include "core/tpg/evolution/trainer.hpp"
+#include "core/train/forest_task.hpp"
+#include "core/util/atomic_file.hpp"
+#include "core/util/json_config.hpp"
+
+namespace tpgx {
+namespace {
+
+namespace fs = std::filesystem;
+
+tpg::TrainParams tiny_params() {
+  tpg::TrainParams p = tpg::load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
+  p.tpg.nbRoots = 40;
+  p.nbIterationsPerPolicyEvaluation = 2;
+  p.maxNbActionsPerEval = 300;
+  p.archiveSize = 200;
+  p.archivingProbability = 0.05;
+  return p;
+}
+
+tpg::TrainerSetup tiny_setup(int threads, std::uint64_t seed = 3) {
+  const forest::ForestConfig env =
+      forest::load_forest_config(std::string(TPGX_SOURCE_DIR) + "/examples/envs/static50.json");
+  tpg::TrainerSetup s;
+  s.params = tiny_params();
+  s.make_environment = train::forest_environment_factory(env);
+  s.run_seed = seed;
+  s.threads = threads;
+  s.environment_description = forest::forest_config_to_json(env);
+  return s;
+}
+
+std::string train_text(int threads, int generations) {
+  tpg::Trainer t(tiny_setup(threads));
+  for (int g = 0; g < generations; ++g) t.run_generation();
+  return tpg::agent_file_text(t.best_agent());
+}
+
+TEST(Training, SameSeedSameAgentAtOneAndTwoThreads) {
+  EXPECT_EQ(train_text(1, 6), train_text(2, 6));
+}
+
+TEST(Training, BestScoreImprovesOnATinyConfiguration) {
+  tpg::Trainer t(tiny_setup(2));
+  const double first = t.run_generation().best_score;
+  double last = first;
+  for (int g = 1; g < 15; ++g) last = t.run_generation().best_ever;
+  EXPECT_GT(last, first);
+}
+
+TEST(Training, TrainingSeedsNeverFallInTheEvaluationRange) {
+  for (int g = 0; g < 300; ++g)
+    for (int i = 0; i < 10; ++i) EXPECT_GE(tpg::training_seed(1, g, i), 1ULL << 63);
+  EXPECT_NE(tpg::training_seed(1, 2, 3), tpg::training_seed(1, 3, 2));
+  EXPECT_NE(tpg::training_seed(1, 4, 4), tpg::training_seed(2, 4, 4));
+}
+
+TEST(Training, CheckpointResumeGivesTheSameAgent) {
+  const fs::path dir = fs::temp_directory_path() / ("tpgx_resume_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  {
+    tpg::Trainer t(tiny_setup(2));
+    for (int g = 0; g < 3; ++g) t.run_generation();
+    t.save_checkpoint(dir / "ck.cbor");
+  }
+  tpg::Trainer resumed(tiny_setup(1));
+  resumed.load_checkpoint(dir / "ck.cbor");
+  EXPECT_EQ(resumed.generation(), 3);
+  for (int g = 3; g < 6; ++g) resumed.run_generation();
+  EXPECT_EQ(tpg::agent_file_text(resumed.best_agent()), train_text(2, 6));
+  // A checkpoint of another run seed is refused.
+  tpg::Trainer other(tiny_setup(1, 99));
+  EXPECT_THROW(other.load_checkpoint(dir / "ck.cbor"), ConfigError);
+  fs::remove_all(dir);
+}
+
+// Runs the real CLI; returns its exit status.
+int run_cli(const std::vector<std::string>& args, bool wait_for_it, pid_t* pid_out = nullptr) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    std::string cli = TPGX_CLI_PATH;
+    argv.push_back(cli.data());
+    std::vector<std::string> copy = args;
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::freopen("/dev/null", "w", stderr);
+    ::freopen("/dev/null", "w", stdout);
+    ::execv(cli.c_str(), argv.data());
+    ::_exit(127);
+  }
+  if (pid_out) *pid_out = pid;
+  if (!wait_for_it) return 0;
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(Training, KilledProcessResumesToTheSameAgent) {
+  const fs::path dir = fs::temp_directory_path() / ("tpgx_kill_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // A params file of the tiny configuration, 12 generations.
+  tpg::TrainParams p = tiny_params();
+  p.nbGenerations = 12;
+  write_file_atomic(dir / "params.json", tpg::train_params_to_json(p).dump());
+  const std::string env = std::string(TPGX_SOURCE_DIR) + "/examples/envs/static50.json";
+  const std::vector<std::string> base = {"train", "--env", env, "--params", (dir / "params.json").string(),
+                                         "--seed", "5", "--threads", "2"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = base;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  ASSERT_EQ(run_cli(with({"-o", (dir / "straight.json").string()}), true), 0);
+
+  // Kill -9 a run once its checkpoint exists, at a few different moments, then resume.
+  const fs::path ck = dir / "ck";
+  for (int round = 0; round < 3; ++round) {
+    pid_t pid = 0;
+    run_cli(with({"-o", (dir / "resumed.json").string(), "--checkpoint", ck.string(), "--resume"}), false, &pid);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (!fs::exists(ck / "checkpoint.cbor") && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::this_thread::sleep_for(std::chrono::milliseconds(40 + 70 * round));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+  }
+  ASSERT_EQ(run_cli(with({"-o", (dir / "resumed.json").string(), "--checkpoint", ck.string(), "--resume"}), true), 0);
+  EXPECT_EQ(read_file(dir / "straight.json"), read_file(dir / "resumed.json"));
+  // No temporary file is left behind in the checkpoint folder.
+  for (const auto& entry : fs::directory_iterator(ck))
+    EXPECT_EQ(entry.path().filename(), "checkpoint.cbor");
+  fs::remove_all(dir);
+}
+
+TEST(Evaluation, SameNumbersTwice) {
+  tpg::Trainer t(tiny_setup(2));
+  for (int g = 0; g < 3; ++g) t.run_generation();
+  const tpg::Agent agent = t.best_agent();
+  const forest::ForestConfig env =
+      forest::load_forest_config(std::string(TPGX_SOURCE_DIR) + "/examples/envs/static50.json");
+  const auto a = train::evaluate(env, 0, 19, train::agent_policy(agent), 1);
+  const auto b = train::evaluate(env, 0, 19, train::agent_policy(agent), 2);
+  EXPECT_EQ(train::eval_summary_to_json(a), train::eval_summary_to_json(b));
+  EXPECT_EQ(a.goals + a.collisions + a.truncations, 20);
+}
+
+}  // namespace
+}  // namespace tpgx
