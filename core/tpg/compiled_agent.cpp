@@ -21,7 +21,8 @@ CompiledAgent compile_agent(const Agent& agent) {
     ExecProgram ep{static_cast<std::uint32_t>(c.lines.size()), 0,
                    static_cast<std::uint32_t>(c.read_pool.size()),
                    static_cast<std::uint32_t>(analysis.read_set.size()),
-                   static_cast<std::uint32_t>(prog.lines.size())};
+                   static_cast<std::uint32_t>(prog.lines.size()),
+                   static_cast<std::uint32_t>(c.zero_pool.size()), 0};
     auto resolve = [&](const Operand& o) -> std::uint32_t {
       switch (o.source) {
         case kRegisters: return o.location % c.nb_registers;
@@ -38,6 +39,18 @@ CompiledAgent compile_agent(const Agent& agent) {
       c.lines.push_back({op, line.destination, a, b});
     }
     ep.line_count = static_cast<std::uint32_t>(c.lines.size()) - ep.first_line;
+    // Registers read before being written need their reset; r0 too when nothing writes it.
+    std::vector<char> written(c.nb_registers, 0), needs_zero(c.nb_registers, 0);
+    for (std::uint32_t l = ep.first_line; l < ep.first_line + ep.line_count; ++l) {
+      const ExecLine& line = c.lines[l];
+      for (std::uint32_t operand : {line.a, line.b})
+        if (operand < c.nb_registers && !written[operand]) needs_zero[operand] = 1;
+      written[line.destination] = 1;
+    }
+    if (!written[0]) needs_zero[0] = 1;
+    for (std::uint32_t r = 0; r < c.nb_registers; ++r)
+      if (needs_zero[r]) c.zero_pool.push_back(static_cast<std::uint8_t>(r));
+    ep.zero_count = static_cast<std::uint32_t>(c.zero_pool.size()) - ep.first_zero;
     c.read_pool.insert(c.read_pool.end(), analysis.read_set.begin(), analysis.read_set.end());
     c.programs.push_back(ep);
   }

@@ -19,6 +19,9 @@ struct ExecProgram {
   std::uint32_t first_line, line_count;  // effective lines only
   std::uint32_t first_read, read_count;  // read set, in CompiledAgent::read_pool
   std::uint32_t total_lines;             // lines including introns (for reports)
+  // Registers the effective lines read before writing them (and r0 when never written): only
+  // these need the reset to 0 before a run, the others are overwritten first.
+  std::uint32_t first_zero, zero_count;  // in CompiledAgent::zero_pool
 };
 
 struct ExecTeam {
@@ -41,6 +44,7 @@ struct CompiledAgent {
   std::vector<ExecLine> lines;
   std::vector<ExecProgram> programs;
   std::vector<std::uint16_t> read_pool;
+  std::vector<std::uint8_t> zero_pool;
   std::vector<ExecTeam> teams;
   std::vector<ExecEdge> edges;
   std::vector<int> action_ids;           // action vertex -> environment action id

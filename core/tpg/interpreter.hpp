@@ -8,9 +8,11 @@
 
 namespace tpgx::tpg {
 
-// Runs one program and returns its raw result (register 0), NaN included.
+// Runs one program and returns its raw result (register 0), NaN included. Equivalent to zeroing
+// every register first: only the registers read before written are zeroed.
 inline double run_program(const CompiledAgent& agent, const ExecProgram& program, double* memory) {
-  std::fill(memory, memory + agent.nb_registers, 0.0);
+  const std::uint8_t* zero = agent.zero_pool.data() + program.first_zero;
+  for (std::uint32_t i = 0; i < program.zero_count; ++i) memory[zero[i]] = 0.0;
   const ExecLine* line = agent.lines.data() + program.first_line;
   const ExecLine* const end = line + program.line_count;
   for (; line != end; ++line) {
