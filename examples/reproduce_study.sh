@@ -58,3 +58,12 @@ meet the evaluation seeds. Commit $COMMIT, $THREADS threads, on $(nproc) cores.
 | IV | dynamic | 83%, 20.42 m | 65%, 18.76 m | $DYN | ${WALL[dynamic]} s |
 MD
 cat "$OUT/results_study_protocol.md"
+
+# With WRITE_DOCS=1, the table replaces the study-protocol section of docs/results.md.
+if [ "${WRITE_DOCS:-0}" = 1 ]; then
+  awk -v table="$OUT/results_study_protocol.md" '
+    /<!-- study-protocol:begin -->/ { print; while ((getline line < table) > 0) print line; skip = 1; next }
+    /<!-- study-protocol:end -->/ { skip = 0 }
+    !skip { print }' docs/results.md > docs/results.md.tmp && mv docs/results.md.tmp docs/results.md
+  echo "updated docs/results.md" >&2
+fi

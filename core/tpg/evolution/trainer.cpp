@@ -244,7 +244,11 @@ void Trainer::load_checkpoint(const std::filesystem::path& path) {
     if (j.at("format") != kCheckpointFormat) throw ConfigError(origin + ": field 'format': not a tpg-explain checkpoint");
     if (j.at("version") != kCheckpointVersion) throw ConfigError(origin + ": field 'version': unsupported checkpoint version");
     if (j.at("run_seed") != setup_.run_seed) throw ConfigError(origin + ": field 'run_seed': the checkpoint was written with another --seed");
-    if (j.at("params") != train_params_to_json(setup_.params))
+    // nbGenerations may differ: a finished run can be continued for more generations.
+    nlohmann::json saved = j.at("params"), wanted = train_params_to_json(setup_.params);
+    saved.erase("nbGenerations");
+    wanted.erase("nbGenerations");
+    if (saved != wanted)
       throw ConfigError(origin + ": field 'params': the checkpoint was written with other parameters");
     if (j.at("environment") != setup_.environment_description)
       throw ConfigError(origin + ": field 'environment': the checkpoint was written for another environment");
