@@ -12,6 +12,7 @@
 
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
+#include "cli/ppo_commands.hpp"
 #include "cli/seed_range.hpp"
 #include "core/forest/config.hpp"
 #include "core/tpg/agent_file.hpp"
@@ -26,8 +27,8 @@ std::atomic<bool> g_stop{false};
 extern "C" void on_interrupt(int) { g_stop = true; }
 
 struct TrainOptions {
-  std::string env, params, output, checkpoint_dir, algo = "tpg";
-  std::uint64_t seed = 0;
+  std::string env, params, output, checkpoint_dir, algo = "tpg", ppo_config;
+  std::uint64_t seed = 0, steps = 0;
   int generations = -1;
   int threads = 0;
   bool resume = false, json = false;
@@ -41,7 +42,19 @@ std::string format_duration(double s) {
 }
 
 int run_train(const TrainOptions& o) {
-  if (o.algo != "tpg") throw tpgx::ConfigError("--algo: '" + o.algo + "' is not available in this build");
+  if (o.algo == "ppo") {
+    PpoTrainRequest r;
+    r.env = o.env;
+    r.config = o.ppo_config;
+    r.output = o.output;
+    r.checkpoint_dir = o.checkpoint_dir;
+    r.steps = o.steps;
+    r.seed = o.seed;
+    r.threads = o.threads;
+    r.resume = o.resume;
+    r.json = o.json;
+    return run_ppo_training(r);
+  }
   if (o.params.empty()) throw tpgx::ConfigError("--params: required for --algo tpg");
   const forest::ForestConfig env = forest::load_forest_config(o.env);
   tpg::TrainParams params = tpg::load_train_params(o.params);
@@ -122,18 +135,23 @@ struct EvalOptions {
   bool json = false;
 };
 
-int run_eval(const EvalOptions& o) {
+// The policy of AGENT: a PPO model file (greedy) or a TPG agent's root.
+train::PolicyFactory eval_policy(const EvalOptions& o, const forest::ForestConfig& env) {
+  if (is_ppo_model_file(o.agent)) return ppo_policy_from_file(o.agent);
   const tpg::Agent agent = load_agent_argument(o.agent);
-  const forest::ForestConfig env = forest::load_forest_config(o.env);
   if (agent.observation_size != env.n_lidar_beams)
     throw tpgx::ConfigError(o.agent + ": the agent reads " + std::to_string(agent.observation_size) +
-                      " values but " + o.env + " has " + std::to_string(env.n_lidar_beams) + " beams");
-  const SeedRange seeds = parse_seed_range(o.seeds);
+                            " values but " + o.env + " has " + std::to_string(env.n_lidar_beams) + " beams");
   if (o.root < 0 || static_cast<std::size_t>(o.root) >= agent.roots.size())
     throw tpgx::ConfigError("--root: " + std::to_string(o.root) + " does not exist");
+  return train::agent_policy(agent, static_cast<std::size_t>(o.root));
+}
+
+int run_eval(const EvalOptions& o) {
+  const forest::ForestConfig env = forest::load_forest_config(o.env);
+  const SeedRange seeds = parse_seed_range(o.seeds);
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const train::EvalSummary s =
-      train::evaluate(env, seeds.first, seeds.last, train::agent_policy(agent, static_cast<std::size_t>(o.root)), threads);
+  const train::EvalSummary s = train::evaluate(env, seeds.first, seeds.last, eval_policy(o, env), threads);
   if (!o.episodes_csv.empty()) {
     std::ostringstream csv;
     csv << "seed,outcome,final_y,steps,tpg_score\n";
@@ -160,9 +178,11 @@ int run_eval(const EvalOptions& o) {
 void register_train_commands(CLI::App& app, Registry& registry) {
   auto t = std::make_shared<TrainOptions>();
   CLI::App* train = registry.add(app, "train", "Train an agent on a drone forest", [t] { return run_train(*t); });
-  train->add_option("--algo", t->algo, "tpg (default)");
+  train->add_option("--algo", t->algo, "tpg (default) or ppo")->check(CLI::IsMember({"tpg", "ppo"}));
+  train->add_option("--config", t->ppo_config, "PPO config JSON (--algo ppo; default: SB3's defaults)")->check(CLI::ExistingFile);
+  train->add_option("--steps", t->steps, "environment steps to train (--algo ppo)");
   train->add_option("--env", t->env, "environment config JSON")->required()->check(CLI::ExistingFile);
-  train->add_option("--params", t->params, "GEGELATI params.json")->check(CLI::ExistingFile);
+  train->add_option("--params", t->params, "GEGELATI params.json (--algo tpg)")->check(CLI::ExistingFile);
   train->add_option("--seed", t->seed, "run seed")->required();
   train->add_option("-o,--output", t->output, "agent file to write")->required();
   train->add_option("--generations", t->generations, "override nbGenerations");
@@ -173,7 +193,7 @@ void register_train_commands(CLI::App& app, Registry& registry) {
 
   auto e = std::make_shared<EvalOptions>();
   CLI::App* eval = registry.add(app, "eval", "The study's metrics of an agent over a seed range", [e] { return run_eval(*e); });
-  eval->add_option("AGENT", e->agent, "agent JSON or GEGELATI .dot file")->required()->check(CLI::ExistingFile);
+  eval->add_option("AGENT", e->agent, "TPG agent JSON, GEGELATI .dot file or PPO model JSON")->required()->check(CLI::ExistingFile);
   eval->add_option("--env", e->env, "environment config JSON")->required()->check(CLI::ExistingFile);
   eval->add_option("--seeds", e->seeds, "forest seeds A..B (default 0..99)");
   eval->add_option("--root", e->root, "root index (default 0)");

@@ -1,1 +1,24 @@
-# explain/ layer: see docs/architecture.md
+# explain/: decision traces, usage statistics, attribution and counterfactuals (docs/explain.md,
+# docs/trace-format.md). Knows core/ only: never render/, webview/ or cli/.
+add_library(tpgx_explain STATIC
+  json_values.cpp
+  episode.cpp
+  trace.cpp
+  trace_json.cpp
+  trace_compare.cpp
+  graph_structure.cpp
+  stats.cpp
+  attribution.cpp
+  synthetic_agent.cpp)
+target_include_directories(tpgx_explain PUBLIC ${CMAKE_SOURCE_DIR})
+if(TARGET Boost::headers)
+  set(TPGX_EXPLAIN_BOOST Boost::headers)
+else()
+  set(TPGX_EXPLAIN_BOOST Boost::boost)
+endif()
+target_link_libraries(tpgx_explain
+  PUBLIC tpgx_tpg tpgx_forest tpgx_util nlohmann_json::nlohmann_json
+  PRIVATE ${TPGX_EXPLAIN_BOOST})
+
+# Pruning with proof (docs/pruning.md): interval bounds and the prune tiers.
+target_sources(tpgx_explain PRIVATE interval_bounds.cpp prune.cpp)

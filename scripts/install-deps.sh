@@ -9,8 +9,13 @@ packages=(
   nlohmann-json3-dev libcli11-dev libeigen3-dev libboost-graph-dev
   libgraphviz-dev graphviz libosmesa6-dev libpng-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  chromium nodejs npm                                 # browser tests of the HTML report
+  chromium                                            # browser tests of the HTML report
 )
+# Node.js and npm drive the browser tests. Debian's nodejs and npm packages are used unless a
+# Node.js with npm is already installed (another packaging of nodejs conflicts with Debian's npm).
+if ! command -v node > /dev/null 2>&1 || ! command -v npm > /dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -121,10 +121,12 @@ std::vector<std::uint32_t> topological_team_order(const Agent& a) {
   return order;
 }
 
-Agent extract_policy(const Agent& a, VertexRef root) {
+Agent extract_policy(const Agent& a, VertexRef root) { return extract_reachable(a, {root}); }
+
+Agent extract_reachable(const Agent& a, const std::vector<VertexRef>& roots) {
   std::vector<char> team_keep(a.teams.size(), 0), action_keep(a.actions.size(), 0),
       program_keep(a.programs.size(), 0);
-  std::vector<VertexRef> stack{root};
+  std::vector<VertexRef> stack(roots.rbegin(), roots.rend());
   while (!stack.empty()) {
     VertexRef v = stack.back();
     stack.pop_back();
@@ -168,7 +170,7 @@ Agent extract_policy(const Agent& a, VertexRef root) {
       t.edges.push_back({program_map[e.program], map_vertex(e.destination)});
     out.teams.push_back(std::move(t));
   }
-  out.roots = {map_vertex(root)};
+  for (VertexRef r : roots) out.roots.push_back(map_vertex(r));
   return out;
 }
 

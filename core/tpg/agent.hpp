@@ -90,5 +90,7 @@ std::vector<std::uint32_t> topological_team_order(const Agent& agent);
 // Keeps only what `root` can reach (teams, programs and action vertices, renumbered in order of
 // their old index); the result has this one root.
 Agent extract_policy(const Agent& agent, VertexRef root);
+// The same for several roots at once: what any of them reaches; they stay the roots, in order.
+Agent extract_reachable(const Agent& agent, const std::vector<VertexRef>& roots);
 
 }  // namespace tpgx::tpg

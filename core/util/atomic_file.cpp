@@ -1,12 +1,17 @@
 #include "core/util/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
+#include <stdio.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <iomanip>
+#include <mutex>
 #include <random>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -18,8 +23,36 @@ std::string unique_suffix() {
   static thread_local std::mt19937_64 gen{std::random_device{}() ^
                                           static_cast<std::uint64_t>(::getpid())};
   std::ostringstream s;
-  s << ".tmp." << ::getpid() << "." << std::hex << gen();
+  s << ".tmp." << ::getpid() << "." << std::hex << std::setw(16) << std::setfill('0') << gen();
   return s.str();
+}
+
+// A process killed between creating its temporary and renaming it leaves "NAME.tmp.PID.HEX"
+// (or a directory of that name, or "NAME.tmp.PID.HEX.old") behind. The first write of a process
+// into a folder removes those whose writer process no longer exists; a live writer's are kept.
+void remove_stale_temporaries(const fs::path& dir) {
+  static std::mutex mutex;
+  static std::set<std::string> cleaned;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (!cleaned.insert(fs::absolute(dir).lexically_normal().string()).second) return;
+  }
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const std::size_t at = name.rfind(".tmp.");
+    if (at == std::string::npos) continue;
+    char* rest = nullptr;
+    const long pid = std::strtol(name.c_str() + at + 5, &rest, 10);
+    if (pid <= 0 || rest == nullptr || *rest != '.') continue;
+    const std::string tail(rest + 1);  // 16 hex digits, then nothing or ".old"
+    if ((tail.size() != 16 && tail != tail.substr(0, 16) + ".old") ||
+        tail.find_first_not_of("0123456789abcdef") < 16)
+      continue;
+    if (pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+    std::error_code ignored;
+    fs::remove_all(it->path(), ignored);
+  }
 }
 
 [[noreturn]] void fail(const fs::path& path, const std::string& what) {
@@ -29,6 +62,7 @@ std::string unique_suffix() {
 
 void write_file_atomic(const fs::path& path, std::string_view content) {
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  remove_stale_temporaries(dir);
   const fs::path tmp = dir / (path.filename().string() + unique_suffix());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) fail(path, "cannot create temporary file");
@@ -68,12 +102,12 @@ std::string read_file(const fs::path& path) {
   return s.str();
 }
 
-void write_directory_atomic(const fs::path& dir,
-                            const std::function<void(const fs::path&)>& fill) {
+void write_directory_atomic(const fs::path& dir, const std::function<void(const fs::path&)>& fill) {
   const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
   std::string name = dir.filename().string();
   if (name.empty()) name = dir.parent_path().filename().string();
   const fs::path target = parent / name;
+  remove_stale_temporaries(parent);
   const fs::path tmp = parent / (name + unique_suffix());
   fs::create_directories(tmp);
   try {
@@ -83,8 +117,15 @@ void write_directory_atomic(const fs::path& dir,
     fs::remove_all(tmp, ec);
     throw;
   }
-  const fs::path old = parent / (name + unique_suffix() + ".old");
   std::error_code ec;
+  // Swap in one step where the kernel can (Linux renameat2), so `dir` never goes missing: after
+  // the exchange `tmp` holds the previous content.
+  if (fs::is_directory(target) &&
+      ::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) == 0) {
+    fs::remove_all(tmp, ec);
+    return;
+  }
+  const fs::path old = parent / (name + unique_suffix() + ".old");
   const bool had_old = fs::exists(target);
   if (had_old) fs::rename(target, old);
   fs::rename(tmp, target);

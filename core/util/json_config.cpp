@@ -8,8 +8,9 @@ namespace tpgx {
 
 nlohmann::json parse_json_text(const std::string& text, const std::string& origin) {
   try {
-    return nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/true);
-  } catch (const nlohmann::json::parse_error& e) {
+    return nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/true,
+                                 /*ignore_comments=*/true);
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
     throw ConfigError(origin + ": not valid JSON: " + e.what());
   }
 }
@@ -25,8 +26,8 @@ nlohmann::json load_json_file(const std::filesystem::path& path) {
 JsonFields::JsonFields(const nlohmann::json& object, std::string origin, std::string prefix)
     : object_(object), origin_(std::move(origin)), prefix_(std::move(prefix)) {
   if (!object_.is_object()) {
-    throw ConfigError(origin_ + ": " + (prefix_.empty() ? std::string("top level")
-                                                         : "field '" + prefix_ + "'") +
+    throw ConfigError(origin_ + ": " +
+                      (prefix_.empty() ? std::string("top level") : "field '" + prefix_ + "'") +
                       ": expected a JSON object");
   }
 }

@@ -1,0 +1,329 @@
+// tpg-explain trace / stats / why: decision traces, usage statistics, attribution (explain/).
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "cli/agent_input.hpp"
+#include "cli/command.hpp"
+#include "core/forest/config.hpp"
+#include "core/tpg/agent_file.hpp"
+#include "core/util/atomic_file.hpp"
+#include "core/util/csv.hpp"
+#include "core/util/json_config.hpp"
+#include "explain/attribution.hpp"
+#include "explain/episode.hpp"
+#include "explain/stats.hpp"
+#include "explain/trace.hpp"
+#include "explain/trace_compare.hpp"
+#include "explain/trace_json.hpp"
+
+namespace tpgx::cli {
+namespace {
+
+using namespace tpgx::explain;
+
+// Short, readable numbers for text reports (files keep every digit).
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string id_list(const std::vector<std::uint32_t>& ids, const char* prefix, std::size_t cap = 40) {
+  if (ids.empty()) return "none";
+  std::string out;
+  for (std::size_t i = 0; i < ids.size() && i < cap; ++i)
+    out += (i ? ", " : "") + std::string(prefix) + std::to_string(ids[i]);
+  if (ids.size() > cap) out += ", ... (" + std::to_string(ids.size()) + " in all)";
+  return out;
+}
+
+// Beams as compact ranges: "0-17, 19, 21-71".
+std::string beam_ranges(const std::vector<std::uint32_t>& beams) {
+  std::string out;
+  for (std::size_t i = 0; i < beams.size();) {
+    std::size_t j = i;
+    while (j + 1 < beams.size() && beams[j + 1] == beams[j] + 1) ++j;
+    out += (out.empty() ? "" : ", ") + std::to_string(beams[i]);
+    if (j > i) out += "-" + std::to_string(beams[j]);
+    i = j + 1;
+  }
+  return out.empty() ? "none" : out;
+}
+
+// ---- trace ----------------------------------------------------------------------------------
+
+struct TraceArgs {
+  std::string agent, env, output, verify;
+  std::uint64_t seed = 0;
+  std::uint32_t root = 0;
+};
+
+int run_verify(const TraceArgs& a) {
+  if (a.agent.empty()) throw ConfigError("trace --verify TRACE.json AGENT: the AGENT is missing");
+  const EpisodeTrace recorded = load_trace(a.verify);
+  const tpg::Agent agent = load_agent_argument(a.agent);
+  const std::string hash = tpg::agent_hash(agent);
+  if (hash != recorded.agent_hash) {
+    std::cout << "differs: header, field agent_hash: recorded " << recorded.agent_hash
+              << ", agent " << a.agent << " has " << hash << "\n";
+    return kFailure;
+  }
+  const EpisodeTrace replayed = trace_episode(agent, recorded.config, recorded.seed, recorded.root);
+  if (const auto difference = first_difference(recorded, replayed)) {
+    std::cout << "differs: " << difference->describe() << "\n";
+    return kFailure;
+  }
+  std::cout << "identical: " << replayed.steps.size() << " steps of seed " << replayed.seed
+            << " replayed, outcome " << forest::outcome_name(replayed.outcome) << "\n";
+  return kOk;
+}
+
+int run_trace(const TraceArgs& a) {
+  if (!a.verify.empty()) return run_verify(a);
+  if (a.agent.empty() || a.env.empty() || a.output.empty())
+    throw ConfigError("trace AGENT --env ENV.json --seed S -o TRACE.json: AGENT, --env and -o are required");
+  const tpg::Agent agent = load_agent_argument(a.agent);
+  const forest::ForestConfig config = forest::load_forest_config(a.env);
+  const EpisodeTrace trace = trace_episode(agent, config, a.seed, a.root);
+  const std::string text = trace_file_text(trace);
+  write_file_atomic(a.output, text);
+  std::cout << "trace: seed " << trace.seed << ", root " << trace.root << " ("
+            << vertex_name(trace.root_vertex) << "): " << trace.steps.size() << " steps, outcome "
+            << forest::outcome_name(trace.outcome) << ", TPG score " << num(trace.tpg_score)
+            << "; wrote " << a.output << " (" << text.size() << " bytes)\n";
+  return kOk;
+}
+
+// ---- stats ----------------------------------------------------------------------------------
+
+struct StatsArgs {
+  std::string agent, env, seeds = "0..99", output;
+  std::uint32_t root = 0;
+  bool json = false;
+};
+
+void print_distribution(std::ostream& out, const char* name, const Distribution& d) {
+  out << name << ": " << d.count << " values";
+  if (d.count) {
+    static const char* const kNames[] = {"min", "p05", "p25", "median", "p75", "p95", "max"};
+    for (std::size_t i = 0; i < d.quantiles.size(); ++i) out << ", " << kNames[i] << " " << num(d.quantiles[i]);
+    out << "; exactly 0: " << d.zero_count << ", +inf: " << d.infinite_count;
+  }
+  out << "\n";
+}
+
+std::string stats_text(const tpg::Agent& agent, const UsageStats& s) {
+  std::ostringstream out;
+  out << "stats: agent " << s.agent_hash.substr(0, 12) << ", root " << s.root << " ("
+      << vertex_name(s.root_vertex) << "), seeds " << s.seeds.first << ".." << s.seeds.last << ": "
+      << s.episodes << " episodes, " << s.decisions << " decisions\n";
+  out << "outcomes: collision " << s.outcomes[1] << ", goal " << s.outcomes[2] << ", truncation "
+      << s.outcomes[3] << "\n";
+  out << "structure: max team depth " << s.structure.max_team_depth << "; dominator teams "
+      << id_list(s.structure.dominator_teams, "T") << "; unreachable teams "
+      << s.structure.unreachable_teams.size() << " of " << agent.teams.size() << "\n";
+  out << "teams (reachable):\n";
+  for (std::uint32_t t = 0; t < agent.teams.size(); ++t) {
+    if (!s.structure.reachable[t]) continue;
+    out << "  T" << t << ": visits " << s.team_visits[t] << ", depth " << s.structure.depth[t];
+    if (s.structure.immediate_dominator[t] != kUnreachable)
+      out << ", immediate dominator T" << s.structure.immediate_dominator[t];
+    out << "\n";
+    for (std::uint32_t k = 0; k < agent.teams[t].edges.size(); ++k) {
+      const tpg::Edge& e = agent.teams[t].edges[k];
+      out << "    edge " << k << " (P" << e.program << ") -> " << vertex_name(e.destination)
+          << ": wins " << s.edge_wins[s.edge_first[t] + k] << "\n";
+    }
+  }
+  out << "never visited teams: " << id_list(s.never_visited_teams(), "T") << "\n";
+  std::vector<std::uint32_t> never_won = s.never_winning_edges();
+  out << "never winning edges: ";
+  if (never_won.empty()) out << "none";
+  for (std::size_t i = 0; i < never_won.size(); ++i)
+    out << (i ? ", " : "") << "T" << s.edge_team[never_won[i]] << " edge "
+        << never_won[i] - s.edge_first[s.edge_team[never_won[i]]];
+  out << "\nnever executed programs: " << id_list(s.never_executed_programs(agent), "P") << "\n";
+  out << "beams read (per decision: by program execution / by winning edge):\n";
+  const double decisions = static_cast<double>(std::max<std::uint64_t>(s.decisions, 1));
+  int shown = 0;
+  for (std::uint32_t b = 0; b < s.beam_reads_by_execution.size(); ++b) {
+    if (!s.beam_reads_by_execution[b]) continue;
+    out << "  beam " << b << ": " << num(s.beam_reads_by_execution[b] / decisions) << " / "
+        << num(s.beam_reads_by_win[b] / decisions) << "\n";
+    ++shown;
+  }
+  if (!shown) out << "  none\n";
+  out << "path length (vertices visited):";
+  for (std::size_t k = 0; k < s.path_length_histogram.size(); ++k)
+    if (s.path_length_histogram[k]) out << " " << k << ": " << s.path_length_histogram[k];
+  out << "\n";
+  print_distribution(out, "margin per team visit", s.visit_margin);
+  print_distribution(out, "smallest margin per decision", s.decision_margin);
+  return out.str();
+}
+
+int run_stats(const StatsArgs& a) {
+  const tpg::Agent agent = load_agent_argument(a.agent);
+  const forest::ForestConfig config = forest::load_forest_config(a.env);
+  const UsageStats stats = collect_stats(agent, config, parse_seed_range(a.seeds, "--seeds"), a.root);
+  const std::string json = stats_to_json(agent, stats).dump(1) + "\n";
+  if (!a.output.empty()) write_file_atomic(a.output, json);
+  std::cout << (a.json ? json : stats_text(agent, stats));
+  return kOk;
+}
+
+// ---- why ------------------------------------------------------------------------------------
+
+struct WhyArgs {
+  std::string trace, agent_positional, agent_option, output;
+  long step = -1;
+  std::size_t fragile = 10;
+  bool json = false, fidelity = false;
+};
+
+std::string crossing_text(const tpg::Agent& agent, const EpisodeTrace& t, const Crossing& c) {
+  return "at " + format_double(c.threshold) + " -> action " + std::to_string(c.new_action_id) + " \"" +
+         action_vertex_label(agent, t.config, c.new_action_vertex) + "\" (" + format_double(c.before) +
+         " keeps it)";
+}
+
+std::string why_text(const tpg::Agent* agent, const EpisodeTrace& t, const StepExplanation& e,
+                     const std::vector<FragileStep>& fragile, const std::vector<FidelityRow>& fidelity) {
+  const TraceStep& s = t.steps[e.step];
+  std::ostringstream out;
+  out << "step " << e.step << " of " << t.steps.size() << " (seed " << t.seed << ", root " << t.root
+      << "): t " << num(s.time) << " s, UAV at (" << num(s.x) << ", " << num(s.y) << "), velocity ("
+      << num(s.vx) << ", " << num(s.vy) << ")\n";
+  out << "action " << s.action_id << " \"" << s.action_label << "\"\n";
+  out << "path:\n";
+  for (const TeamVisit& v : t.path(e.step)) {
+    out << "  T" << v.team << " (margin " << num(v.margin) << ")\n";
+    std::uint32_t k = 0;
+    for (const EdgeBid& b : t.edges(v)) {
+      out << "    edge " << k << " P" << b.program << ": bid " << num(b.raw_bid);
+      if (!(b.raw_bid == b.ranked_bid)) out << " (ranked " << num(b.ranked_bid) << ")";
+      out << " -> " << vertex_name(b.destination) << (k == v.winner ? "   <- winner" : "") << "\n";
+      ++k;
+    }
+  }
+  const auto obs = t.observation(e.step);
+  const auto dist = t.distance(e.step);
+  out << "beams read (" << e.read_beams.size() << "):\n";
+  for (std::size_t i = 0; i < e.read_beams.size(); ++i) {
+    const std::uint16_t b = e.read_beams[i];
+    out << "  beam " << b << ": " << num(obs[b]) << " (" << num(dist[b]) << " m)";
+    if (e.has_agent) out << ", Shapley " << num(e.attribution.beams[i].shapley);
+    out << "\n";
+  }
+  out << "every other beam (" << beam_ranges(e.unread_beams) << "): attribution " << kUnreadBeamsStatement << "\n";
+  if (!e.has_agent) {
+    out << "attribution and thresholds: pass the trace's AGENT to compute them\n";
+  } else {
+    const Attribution& a = e.attribution;
+    double sum = 0;
+    for (const BeamAttribution& b : a.beams) sum += b.shapley;
+    out << "attribution: Shapley values ("
+        << (a.exact ? std::string("exact")
+                    : "sampled, " + std::to_string(a.permutations) + " permutations, seed " +
+                          std::to_string(a.sampling_seed))
+        << ", over the " << a.active_beams << " read beams not at 1.0; beams at 1.0 get exactly 0) of "
+        << kAttributedQuantity << "\n";
+    out << "  v(recorded) = " << num(a.value_all) << ", v(read beams at 1.0) = " << num(a.value_baseline)
+        << ", sum of Shapley values = " << num(sum) << "\n";
+    out << "thresholds (each beam alone, others at their recorded values; confirmed by re-running):\n";
+    for (const BeamThreshold& th : e.thresholds) {
+      out << "  beam " << th.beam << " (" << num(th.value) << "): ";
+      if (!th.lower.found && !th.upper.found) {
+        out << "no change within [0, 1]\n";
+        continue;
+      }
+      out << "lowering: " << (th.lower.found ? crossing_text(*agent, t, th.lower) : "no change")
+          << "; raising: " << (th.upper.found ? crossing_text(*agent, t, th.upper) : "no change") << "\n";
+    }
+  }
+  out << "most fragile steps (smallest margin on the path):\n";
+  for (const FragileStep& f : fragile)
+    out << "  step " << f.step << ": margin " << num(f.margin) << " at T" << f.team << ", action "
+        << f.action_id << " \"" << f.action_label << "\"\n";
+  if (!fidelity.empty()) {
+    out << "fidelity (set k beams to 1.0; how often the action changes):\n";
+    for (const FidelityRow& r : fidelity)
+      out << "  k " << r.k << ": top-k by |Shapley| " << num(r.top_change_rate) << ", random k "
+          << num(r.random_change_rate) << " over " << r.steps << " steps\n";
+  }
+  return out.str();
+}
+
+int run_why(const WhyArgs& a) {
+  const EpisodeTrace trace = load_trace(a.trace);
+  if (!a.agent_positional.empty() && !a.agent_option.empty() && a.agent_positional != a.agent_option)
+    throw ConfigError("why: two different agents given (" + a.agent_positional + ", " + a.agent_option + ")");
+  const std::string agent_path = a.agent_option.empty() ? a.agent_positional : a.agent_option;
+  std::unique_ptr<tpg::Agent> agent;
+  if (!agent_path.empty()) {
+    agent = std::make_unique<tpg::Agent>(load_agent_argument(agent_path));
+    const std::string hash = tpg::agent_hash(*agent);
+    if (hash != trace.agent_hash)
+      throw ConfigError(agent_path + ": agent hash " + hash + " is not the trace's (" +
+                        trace.agent_hash + ")");
+  }
+  if (trace.steps.empty()) throw ConfigError(a.trace + ": the trace has no step");
+  const std::vector<FragileStep> fragile = fragile_steps(trace, a.fragile);
+  std::size_t step = 0;
+  if (a.step >= 0) step = static_cast<std::size_t>(a.step);
+  else if (!fragile.empty()) step = fragile.front().step;
+  const StepExplanation e = explain_step(agent.get(), trace, step);
+  std::vector<FidelityRow> fidelity;
+  if (a.fidelity) {
+    if (!agent) throw ConfigError("why --fidelity needs the trace's AGENT");
+    fidelity = fidelity_check(tpg::compile_agent(*agent), trace, 3, {});
+  }
+  const std::string json = why_to_json(agent.get(), trace, e, fragile, fidelity).dump(1) + "\n";
+  if (!a.output.empty()) write_file_atomic(a.output, json);
+  std::cout << (a.json ? json : why_text(agent.get(), trace, e, fragile, fidelity));
+  return kOk;
+}
+
+void register_explain_commands(CLI::App& app, Registry& registry) {
+  auto trace_args = std::make_shared<TraceArgs>();
+  CLI::App* trace = registry.add(app, "trace", "Record one episode's decisions (or --verify a trace)",
+                                 [trace_args] { return run_trace(*trace_args); });
+  trace->add_option("agent", trace_args->agent, "Agent (.json, or a GEGELATI .dot file)");
+  trace->add_option("--env", trace_args->env, "Environment config (JSON)");
+  trace->add_option("--seed", trace_args->seed, "Forest seed");
+  trace->add_option("--root", trace_args->root, "Root index (default 0)");
+  trace->add_option("-o,--output", trace_args->output, "Trace file to write");
+  trace->add_option("--verify", trace_args->verify,
+                    "Replay TRACE.json with AGENT: exit 0 if identical, 1 naming the first difference");
+
+  auto stats_args = std::make_shared<StatsArgs>();
+  CLI::App* stats = registry.add(app, "stats", "Usage statistics of one root over many episodes",
+                                 [stats_args] { return run_stats(*stats_args); });
+  stats->add_option("agent", stats_args->agent, "Agent (.json, or a GEGELATI .dot file)")->required();
+  stats->add_option("--env", stats_args->env, "Environment config (JSON)")->required();
+  stats->add_option("--seeds", stats_args->seeds, "Forest seeds A..B, inclusive (default 0..99)");
+  stats->add_option("--root", stats_args->root, "Root index (default 0)");
+  stats->add_flag("--json", stats_args->json, "Print the JSON document instead of text");
+  stats->add_option("-o,--output", stats_args->output, "Also write the JSON document to FILE");
+
+  auto why_args = std::make_shared<WhyArgs>();
+  CLI::App* why = registry.add(app, "why", "Explain one decision of a trace: path, beams, attribution, thresholds",
+                               [why_args] { return run_why(*why_args); });
+  why->add_option("trace", why_args->trace, "Trace file (from `trace`)")->required();
+  why->add_option("agent", why_args->agent_positional, "The trace's agent (needed for attribution)");
+  why->add_option("--agent", why_args->agent_option, "The trace's agent (same as the positional)");
+  why->add_option("--step", why_args->step, "Step index (default: the most fragile step)");
+  why->add_option("--fragile", why_args->fragile, "How many fragile steps to list (default 10)");
+  why->add_flag("--fidelity", why_args->fidelity, "Also run the fidelity check over the episode");
+  why->add_flag("--json", why_args->json, "Print the JSON document instead of text");
+  why->add_option("-o,--output", why_args->output, "Also write the JSON document to FILE");
+}
+
+const CommandRegistrar kReg(40, register_explain_commands);
+
+}  // namespace
+}  // namespace tpgx::cli

@@ -1,0 +1,229 @@
+// Picture commands: `dot` (the agent's graph as DOT, SVG or PNG, with a trace's usage or one
+// decision's path) and `render` (a traced episode's trajectory image, or one frame per step).
+// The trace and stats formats belong to explain/; the adapters below are the only code that
+// reads them, turning them into render/'s own plain inputs.
+#include <charconv>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "cli/agent_input.hpp"
+#include "cli/command.hpp"
+#include "core/tpg/agent_file.hpp"
+#include "core/util/json_config.hpp"
+#include "explain/stats.hpp"
+#include "explain/trace.hpp"
+#include "explain/trace_json.hpp"
+#include "render/graph_dot.hpp"
+#include "render/trajectory_image.hpp"
+
+namespace tpgx::cli {
+namespace {
+
+// --- adapters: explain/'s documents -> render/'s inputs -------------------------------------
+
+// The trace of `path`, checked against the agent it is drawn on (when given).
+explain::EpisodeTrace load_checked_trace(const std::string& path, const tpg::Agent* agent) {
+  explain::EpisodeTrace trace = explain::load_trace(path);
+  if (agent && !trace.agent_hash.empty() && trace.agent_hash != tpg::agent_hash(*agent))
+    throw ConfigError(path + ": the trace was recorded with another agent (hash " +
+                      trace.agent_hash + ")");
+  return trace;
+}
+
+render::TrajectoryInput trajectory_from_trace(const explain::EpisodeTrace& trace) {
+  render::TrajectoryInput input;
+  input.env = trace.config;
+  input.seed = trace.seed;
+  input.steps.reserve(trace.steps.size());
+  for (std::size_t k = 0; k < trace.steps.size(); ++k) {
+    const explain::TraceStep& s = trace.steps[k];
+    input.steps.push_back({s.x, s.y, s.action_id, trace.read_beams(k)});
+  }
+  input.end = {trace.final_x, trace.final_y};
+  input.outcome = trace.outcome;
+  if (trace.outcome == forest::Outcome::Collision) input.collision = input.end;
+  return input;
+}
+
+// The path of decision `step`: its visited teams and their winning edges.
+render::GraphHighlight highlight_from_trace(const explain::EpisodeTrace& trace, std::size_t step,
+                                            const std::string& origin) {
+  if (step >= trace.steps.size())
+    throw ConfigError("--step: " + std::to_string(step) + " is beyond " + origin + " (" +
+                      std::to_string(trace.steps.size()) + " steps)");
+  render::GraphHighlight h;
+  for (const explain::TeamVisit& v : trace.path(step)) {
+    h.teams.insert(v.team);
+    h.edges.insert({v.team, v.winner});
+  }
+  return h;
+}
+
+// Win counts of every edge over the traced episode.
+render::GraphUsage usage_from_trace(const explain::EpisodeTrace& trace, const tpg::Agent& agent) {
+  render::GraphUsage usage;
+  for (const auto& team : agent.teams) usage.edge_wins.emplace_back(team.edges.size(), 0);
+  for (const explain::TeamVisit& v : trace.visits) {
+    if (v.team >= usage.edge_wins.size() || v.winner >= usage.edge_wins[v.team].size())
+      throw ConfigError("the trace visits team " + std::to_string(v.team) + " edge " +
+                        std::to_string(v.winner) + ", which the agent does not have");
+    ++usage.edge_wins[v.team][v.winner];
+  }
+  return usage;
+}
+
+// Win counts from a stats document (docs/trace-format.md, "Stats document"): its `edges[]`
+// objects {team, edge, wins, ...}; its `root` is returned through `root`.
+render::GraphUsage usage_from_stats(const std::string& path, const tpg::Agent& agent,
+                                    std::size_t& root) {
+  const nlohmann::json doc = load_json_file(path);
+  const auto field = [&](const nlohmann::json& object, const char* key, const std::string& where) {
+    const auto it = object.find(key);
+    if (it == object.end()) throw ConfigError(path + ": field '" + where + key + "': missing");
+    return *it;
+  };
+  if (field(doc, "format", "") != explain::kStatsFormatName)
+    throw ConfigError(path + ": field 'format': not a " + explain::kStatsFormatName + " document");
+  const nlohmann::json hash = field(doc, "agent_hash", "");
+  if (hash != tpg::agent_hash(agent))
+    throw ConfigError(path + ": the stats were collected with another agent (hash " + hash.dump() +
+                      ")");
+  const nlohmann::json root_field = field(doc, "root", "");
+  if (!root_field.is_number_unsigned()) throw ConfigError(path + ": field 'root': not an index");
+  root = root_field.get<std::size_t>();
+  const nlohmann::json edges = field(doc, "edges", "");
+  if (!edges.is_array()) throw ConfigError(path + ": field 'edges': not an array");
+  render::GraphUsage usage;
+  for (const auto& team : agent.teams) usage.edge_wins.emplace_back(team.edges.size(), 0);
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const std::string where = "edges[" + std::to_string(i) + "].";
+    std::uint64_t values[3];
+    const char* keys[3] = {"team", "edge", "wins"};
+    for (int k = 0; k < 3; ++k) {
+      const nlohmann::json v = field(edges[i], keys[k], where);
+      if (!v.is_number_unsigned())
+        throw ConfigError(path + ": field '" + where + keys[k] + "': not a non-negative integer");
+      values[k] = v.get<std::uint64_t>();
+    }
+    if (values[0] >= agent.teams.size() || values[1] >= agent.teams[values[0]].edges.size())
+      throw ConfigError(path + ": field '" + where + "edge': team " + std::to_string(values[0]) +
+                        " edge " + std::to_string(values[1]) + " is not in the agent");
+    usage.edge_wins[values[0]][values[1]] = values[2];
+  }
+  return usage;
+}
+
+// --- commands ---------------------------------------------------------------------------------
+
+struct DotOptions {
+  std::string agent, output, trace, stats, subgraph = "reachable";
+  std::optional<std::size_t> step, root;
+};
+
+struct RenderOptions {
+  std::string trace, output, frames, size;
+  std::optional<std::size_t> step;
+};
+
+// "WxH", each side in [16, 8192].
+std::pair<int, int> parse_size(const std::string& text) {
+  const auto x = text.find('x');
+  int w = 0, h = 0;
+  const auto side = [&](std::string_view part, int& out) {
+    const auto r = std::from_chars(part.data(), part.data() + part.size(), out);
+    return r.ec == std::errc() && r.ptr == part.data() + part.size() && out >= 16 && out <= 8192;
+  };
+  const std::string_view all(text);
+  if (x == std::string::npos || !side(all.substr(0, x), w) || !side(all.substr(x + 1), h))
+    throw ConfigError("--size: '" + text + "' is not WxH with sides from 16 to 8192 pixels");
+  return {w, h};
+}
+
+// render/ reports what does not fit as std::invalid_argument: for the tool, bad input (exit 2).
+template <class F>
+auto as_bad_input(const std::string& origin, F&& f) {
+  try {
+    return f();
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(origin + ": " + e.what());
+  }
+}
+
+int run_dot(const DotOptions& o) {
+  const tpg::Agent agent = load_agent_argument(o.agent);
+  render::GraphPictureOptions options;
+  options.subgraph =
+      as_bad_input("--subgraph", [&] { return render::parse_graph_subgraph(o.subgraph); });
+  as_bad_input("-o", [&] { return render::graph_format_from_path(o.output); });
+  std::size_t recorded_root = 0;  // the root the trace or the stats came from
+  if (!o.stats.empty()) options.usage = usage_from_stats(o.stats, agent, recorded_root);
+  if (!o.trace.empty()) {
+    const explain::EpisodeTrace trace = load_checked_trace(o.trace, &agent);
+    if (o.step)
+      options.highlight = highlight_from_trace(trace, *o.step, o.trace);
+    else if (!options.usage)
+      options.usage = usage_from_trace(trace, agent);
+    recorded_root = trace.root;
+  }
+  options.root = o.root.value_or(recorded_root);
+  as_bad_input(o.agent, [&] { render::write_graph(agent, options, o.output); });
+  return kOk;
+}
+
+int run_render(const RenderOptions& o) {
+  if (o.output.empty() && o.frames.empty())
+    throw ConfigError("render: give -o OUT.png, --frames DIR, or both");
+  const render::TrajectoryInput input = trajectory_from_trace(load_checked_trace(o.trace, nullptr));
+  const auto [w, h] = o.size.empty() ? std::pair<int, int>{0, 0} : parse_size(o.size);
+  if (!o.output.empty())
+    as_bad_input(o.trace, [&] { render::write_trajectory_png(input, {w, h, o.step}, o.output); });
+  if (!o.frames.empty()) {
+    const std::size_t n = as_bad_input(
+        o.trace, [&] { return render::write_trajectory_frames(input, w, h, o.frames); });
+    std::cerr << "wrote " << n << " frames to " << o.frames << "\n";
+  }
+  return kOk;
+}
+
+void register_render_commands(CLI::App& app, Registry& registry) {
+  auto d = std::make_shared<DotOptions>();
+  CLI::App* dot =
+      registry.add(app, "dot", "Draw an agent's graph (DOT, SVG or PNG by the output's extension)",
+                   [d] { return run_dot(*d); });
+  dot->add_option("AGENT", d->agent, "agent JSON or GEGELATI .dot file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  dot->add_option("-o,--output", d->output, "OUT.dot, OUT.svg or OUT.png")->required();
+  dot->add_option("--subgraph", d->subgraph,
+                  "reachable (from --root, default), visited (needs --trace or --stats) or all")
+      ->check(CLI::IsMember({"reachable", "visited", "all"}));
+  dot->add_option(
+      "--root", d->root,
+      "root index for --subgraph reachable (default: the trace's or stats' root, else 0)");
+  auto* trace =
+      dot->add_option("--trace", d->trace,
+                      "trace: its episode's edge wins, or with --step one decision's path")
+          ->check(CLI::ExistingFile);
+  dot->add_option("--step", d->step, "decision whose path to highlight")->needs(trace);
+  dot->add_option("--stats", d->stats, "stats document: edge width and colour by win count")
+      ->check(CLI::ExistingFile);
+
+  auto r = std::make_shared<RenderOptions>();
+  CLI::App* ren =
+      registry.add(app, "render", "Draw a traced episode: trajectory PNG, or one frame per step",
+                   [r] { return run_render(*r); });
+  ren->add_option("TRACE", r->trace, "trace JSON file")->required()->check(CLI::ExistingFile);
+  ren->add_option("-o,--output", r->output, "OUT.png: the whole episode");
+  ren->add_option(
+      "--step", r->step,
+      "decision shown: trees there, the UAV and its LiDAR fan (read beams highlighted)");
+  ren->add_option("--frames", r->frames,
+                  "DIR: frame_00000.png ... one per decision plus the end (replaced atomically)");
+  ren->add_option("--size", r->size, "WxH in pixels (default: 40 px per metre)");
+}
+
+const CommandRegistrar kReg(60, register_render_commands);
+
+}  // namespace
+}  // namespace tpgx::cli

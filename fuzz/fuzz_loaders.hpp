@@ -1,0 +1,110 @@
+#pragma once
+// What each fuzz target does with one input, shared with the regression test that replays
+// fuzz/regressions/ in the normal build (tests/robustness/test_fuzz_regressions.cpp).
+// A loader may reject its input only with tpgx::ConfigError. Anything else — another exception,
+// a broken round trip (std::logic_error here), a crash, a hang, a sanitizer report — is a bug.
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/forest/config.hpp"
+#include "core/tpg/agent_file.hpp"
+#include "core/tpg/compiled_agent.hpp"
+#include "core/tpg/decision.hpp"
+#include "core/tpg/evolution/params.hpp"
+#include "core/tpg/gegelati_dot.hpp"
+#include "core/util/csv.hpp"
+#include "core/util/json_config.hpp"
+#if TPGX_FUZZ_HAVE_EXPLAIN
+#include "explain/trace_json.hpp"
+#endif
+
+namespace tpgx::fuzz {
+
+inline void check(bool ok, const char* what) {
+  if (!ok) throw std::logic_error(std::string("fuzz property broken: ") + what);
+}
+
+// An accepted agent is usable: compile it and take one decision from every root.
+inline void decide_from_every_root(const tpg::Agent& agent) {
+  const tpg::CompiledAgent compiled = tpg::compile_agent(agent);
+  tpg::DecisionState state(compiled);
+  const std::vector<double> observation(static_cast<std::size_t>(agent.observation_size), 0.5);
+  for (const tpg::VertexRef root : agent.roots) {
+    const tpg::Decision d = tpg::decide(compiled, state, root, observation.data());
+    check(d.action_vertex < agent.actions.size(), "decision ends on an action vertex");
+  }
+}
+
+// Agent JSON (docs/agent-format.md): accepted agents save and load back to the same graph.
+inline void run_agent_json(const std::string& text) {
+  try {
+    const tpg::Agent agent = tpg::agent_from_json(parse_json_text(text, "fuzz.json"), "fuzz.json");
+    const tpg::Agent again = tpg::agent_from_json(tpg::agent_to_json(agent), "again.json");
+    check(again.same_graph(agent), "agent JSON round trip");
+    decide_from_every_root(agent);
+  } catch (const ConfigError&) {}
+}
+
+// The study's params.json (comments allowed): accepted parameters round-trip.
+inline void run_train_params(const std::string& text) {
+  try {
+    const tpg::TrainParams params =
+        tpg::train_params_from_json(parse_json_text(text, "params.json"), "params.json");
+    const nlohmann::json written = tpg::train_params_to_json(params);
+    check(tpg::train_params_to_json(tpg::train_params_from_json(written, "again.json")) == written,
+          "params round trip");
+  } catch (const ConfigError&) {}
+}
+
+// Environment configs (docs/env-config-format.md): accepted configs round-trip exactly.
+inline void run_forest_config(const std::string& text) {
+  try {
+    const forest::ForestConfig config =
+        forest::forest_config_from_json(parse_json_text(text, "env.json"), "env.json");
+    check(forest::forest_config_from_json(forest::forest_config_to_json(config), "again.json") ==
+              config,
+          "env config round trip");
+  } catch (const ConfigError&) {}
+}
+
+// GEGELATI .dot import (libcgraph inside): an imported agent is valid and usable.
+inline void run_gegelati_dot(const std::string& text) {
+  try {
+    const tpg::Agent agent = tpg::import_gegelati_dot_text(text, "fuzz.dot");
+    tpg::validate_agent(agent);
+    decide_from_every_root(agent);
+  } catch (const ConfigError&) {}
+}
+
+// Observation CSV: the first byte picks the expected width (any, 1, 3 or the study's 72).
+inline void run_observation_csv(const std::string& input) {
+  if (input.empty()) return;
+  constexpr std::size_t kWidths[] = {0, 1, 3, 72};
+  const std::size_t width = kWidths[static_cast<unsigned char>(input[0]) % 4];
+  try {
+    const ObservationTable table = parse_observation_csv(input.substr(1), "fuzz.csv", width);
+    check(width == 0 || table.values.empty() || table.width == width, "width as asked");
+    check(table.width == 0 || table.values.size() % table.width == 0, "whole rows");
+  } catch (const ConfigError&) {}
+}
+
+#if TPGX_FUZZ_HAVE_EXPLAIN
+// Trace files (docs/trace-format.md): an accepted trace writes back to text that reads to the
+// same trace.
+inline void run_trace_json(const std::string& text) {
+  try {
+    const explain::EpisodeTrace trace =
+        explain::trace_from_json(parse_json_text(text, "trace.json"), "trace.json");
+    const std::string written = explain::trace_file_text(trace);
+    const explain::EpisodeTrace again =
+        explain::trace_from_json(parse_json_text(written, "again.json"), "again.json");
+    check(explain::trace_file_text(again) == written, "trace round trip");
+  } catch (const ConfigError&) {}
+}
+#endif
+
+}  // namespace tpgx::fuzz

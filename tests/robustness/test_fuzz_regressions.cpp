@@ -1,0 +1,67 @@
+// Every input a fuzzer ever crashed on (fuzz/regressions/<target>/) and every hand-made seed
+// (fuzz/corpus/<target>/) goes through the same checks as the fuzz target, in the normal build
+// (and so under the sanitizer build of `make test` too). A loader may reject them only with
+// tpgx::ConfigError.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+
+#include "core/util/atomic_file.hpp"
+#include "fuzz/fuzz_loaders.hpp"
+
+namespace tpgx {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::map<std::string, std::function<void(const std::string&)>>& targets() {
+  static const std::map<std::string, std::function<void(const std::string&)>> all = {
+    {"agent_json", fuzz::run_agent_json},
+    {"train_params", fuzz::run_train_params},
+    {"forest_config", fuzz::run_forest_config},
+    {"gegelati_dot", fuzz::run_gegelati_dot},
+    {"observation_csv", fuzz::run_observation_csv},
+#if TPGX_FUZZ_HAVE_EXPLAIN
+    {"trace_json", fuzz::run_trace_json},
+#endif
+  };
+  return all;
+}
+
+int replay(const fs::path& root) {
+  int count = 0;
+  if (!fs::exists(root)) return 0;
+  for (const auto& target_dir : fs::directory_iterator(root)) {
+    if (!target_dir.is_directory()) continue;
+    const std::string target = target_dir.path().filename().string();
+    const auto it = targets().find(target);
+    if (it == targets().end()) {
+      if (target == "trace_json") continue;  // explain/ left out of this build
+      ADD_FAILURE() << target_dir.path() << ": no fuzz target of that name";
+      continue;
+    }
+    for (const auto& input : fs::recursive_directory_iterator(target_dir.path())) {
+      if (!input.is_regular_file() || input.path().filename() == "README.md") continue;
+      SCOPED_TRACE(input.path().string());
+      EXPECT_NO_THROW(it->second(read_file(input.path())));
+      ++count;
+    }
+  }
+  return count;
+}
+
+TEST(FuzzRegressions, EveryCrashingInputIsHandled) {
+  const int n = replay(fs::path(TPGX_SOURCE_DIR) / "fuzz" / "regressions");
+  std::cout << n << " regression inputs replayed\n";
+}
+
+TEST(FuzzRegressions, EverySeedIsHandled) {
+  const int n = replay(fs::path(TPGX_SOURCE_DIR) / "fuzz" / "corpus");
+  EXPECT_GT(n, 0);
+}
+
+}  // namespace
+}  // namespace tpgx

@@ -1,0 +1,30 @@
+# Installs webview/tests' pinned npm packages (package-lock.json) into DEST: `npm ci --offline`,
+# else `npm ci`. Without npm or network this only warns (the browser test then skips), unless
+# TPGX_REQUIRE_BROWSER=1, where it fails.
+file(MAKE_DIRECTORY ${DEST})
+file(READ ${SOURCE}/package-lock.json wanted)
+set(installed "")
+if(EXISTS ${DEST}/package-lock.json)
+  file(READ ${DEST}/package-lock.json installed)
+endif()
+if(EXISTS ${DEST}/node_modules/playwright-core/package.json AND wanted STREQUAL installed)
+  message(STATUS "npm packages up to date in ${DEST}")
+  return()
+endif()
+file(COPY ${SOURCE}/package.json ${SOURCE}/package-lock.json DESTINATION ${DEST})
+find_program(NPM npm)
+set(result 1)
+if(NPM)
+  execute_process(COMMAND ${NPM} ci --offline --no-audit --no-fund WORKING_DIRECTORY ${DEST}
+                  RESULT_VARIABLE result OUTPUT_QUIET ERROR_QUIET)
+  if(NOT result EQUAL 0)
+    execute_process(COMMAND ${NPM} ci --no-audit --no-fund WORKING_DIRECTORY ${DEST} RESULT_VARIABLE result)
+  endif()
+endif()
+if(NOT result EQUAL 0)
+  if("$ENV{TPGX_REQUIRE_BROWSER}" STREQUAL "1")
+    message(FATAL_ERROR "npm ci failed in ${DEST} (TPGX_REQUIRE_BROWSER=1)")
+  endif()
+  file(REMOVE ${DEST}/package-lock.json)  # try again next time
+  message(WARNING "npm ci failed in ${DEST}: the browser test will skip")
+endif()

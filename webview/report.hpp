@@ -1,0 +1,54 @@
+#pragma once
+// `tpg-explain report`: one episode of an agent as a self-contained directory that opens from
+// file:// with no server and no network (docs/report.md): index.html (the data embedded as JSON),
+// report.js, report.css, graph.svg and trajectory.png.
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/forest/config.hpp"
+#include "core/tpg/agent.hpp"
+#include "explain/stats.hpp"
+
+namespace tpgx::webview {
+
+struct ReportOptions {
+  std::uint64_t seed = 0;
+  std::uint32_t root = 0;                          // index into the agent's roots
+  std::optional<explain::SeedRange> stats_seeds;   // usage statistics; default: `seed` alone
+  std::size_t fragile_count = 20;                  // the most fragile decisions listed
+  // Attribution and thresholds are precomputed (the page cannot compute them offline) for every
+  // step of an episode of at most this many steps; for a longer one, for the fragile steps and
+  // this many evenly spaced ones (the page says so for the others).
+  std::size_t explained_steps_cap = 1200;
+  std::string agent_origin;                        // the agent's file, shown in the summary
+};
+
+// The report's files, in writing order (name relative to the directory, content).
+struct ReportFiles {
+  std::vector<std::pair<std::string, std::string>> files;
+  std::size_t steps = 0, explained_steps = 0;
+  std::size_t bytes() const;
+};
+
+// Plays and traces the episode, collects the statistics, explains the chosen steps, draws the
+// graph and the trajectory, and builds the page. Throws tpgx::ConfigError when the agent does
+// not fit the environment or the root does not exist, std::runtime_error when drawing fails.
+ReportFiles build_report(const tpg::Agent& agent, const forest::ForestConfig& config,
+                         const ReportOptions& options);
+
+// build_report written to `dir` through write_directory_atomic (a reader never sees half a
+// report). Returns the files written.
+ReportFiles write_report(const tpg::Agent& agent, const forest::ForestConfig& config,
+                         const ReportOptions& options, const std::filesystem::path& dir);
+
+// The steps whose attribution a report precomputes, ascending: all of [0, steps) when there are
+// at most `cap`, else the fragile ones and `cap` evenly spaced ones (first and last included).
+std::vector<std::size_t> explained_steps(std::size_t steps, const std::vector<std::size_t>& fragile,
+                                         std::size_t cap);
+
+}  // namespace tpgx::webview
