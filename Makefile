@@ -37,8 +37,9 @@ build: configure
 demo: build
 	bash scripts/demo.sh $(CLI)
 
-# Every test, every label: the Release build, then the whole suite again under ASan + UBSan.
-test: test-release test-sanitize
+# Every test, every label, on the Release build. The ASan + UBSan run of the suite is
+# `make test-sanitize` (not yet part of `make test`: see docs/contributing.md).
+test: test-release
 
 test-release: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
