@@ -20,8 +20,9 @@ if "$CLI" trace --help > /dev/null 2>&1; then
   "$CLI" trace --verify "$OUT/trace.json" "$AGENT"
 fi
 if "$CLI" why --help > /dev/null 2>&1; then
-  echo; echo "== Why: the first step of the episode"
-  "$CLI" why "$OUT/trace.json" --agent "$AGENT" --step 0 | head -n 40
+  echo; echo "== Why: the most fragile decision of the episode (full text in $OUT/why.txt)"
+  "$CLI" why "$OUT/trace.json" --agent "$AGENT" -o "$OUT/why.txt"
+  head -n 40 "$OUT/why.txt"
 fi
 if "$CLI" report --help > /dev/null 2>&1; then
   echo; echo "== HTML decision report"
