@@ -17,6 +17,7 @@
 #include "core/ppo/loss.hpp"
 #include "core/ppo/optimizer.hpp"
 #include "core/util/atomic_file.hpp"
+#include "core/util/cbor_file.hpp"
 #include "core/util/json_config.hpp"
 
 namespace tpgx::ppo {
@@ -501,20 +502,13 @@ void PpoTrainer::save_checkpoint(const std::filesystem::path& path) const {
       {"value_v", floats(m.adam_value.v)},
       {"envs", envs},
       {"recent", recent}};
-  const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(j);
-  write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  write_cbor_atomic(path, j);
 }
 
 void PpoTrainer::load_checkpoint(const std::filesystem::path& path) {
   Impl& m = *impl_;
   const std::string origin = path.string();
-  nlohmann::json j;
-  try {
-    const std::string bytes = read_file(path);
-    j = nlohmann::json::from_cbor(bytes);
-  } catch (const std::exception& e) {
-    throw ConfigError(origin + ": not a readable PPO checkpoint: " + e.what());
-  }
+  const nlohmann::json j = read_cbor_file(path, "PPO checkpoint");
   try {
     if (j.value("format", "") != kCheckpointFormat || j.value("version", 0) != kCheckpointVersion)
       throw ConfigError(origin + ": not a version " + std::to_string(kCheckpointVersion) + " PPO checkpoint");

@@ -8,6 +8,7 @@
 #include "core/tpg/compiled_agent.hpp"
 #include "core/tpg/decision.hpp"
 #include "core/util/atomic_file.hpp"
+#include "core/util/cbor_file.hpp"
 #include "core/util/json_config.hpp"
 
 namespace tpgx::tpg {
@@ -227,19 +228,12 @@ void Trainer::save_checkpoint(const std::filesystem::path& path) const {
       {"best_score", best_score_},
       {"best_generation", best_generation_},
   };
-  const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(j);
-  write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  write_cbor_atomic(path, j);
 }
 
 void Trainer::load_checkpoint(const std::filesystem::path& path) {
   const std::string origin = path.string();
-  nlohmann::json j;
-  try {
-    const std::string bytes = read_file(path);
-    j = nlohmann::json::from_cbor(bytes);
-  } catch (const std::exception& e) {
-    throw ConfigError(origin + ": not a readable checkpoint: " + e.what());
-  }
+  const nlohmann::json j = read_cbor_file(path, "checkpoint");
   try {
     if (j.at("format") != kCheckpointFormat) throw ConfigError(origin + ": field 'format': not a tpg-explain checkpoint");
     if (j.at("version") != kCheckpointVersion) throw ConfigError(origin + ": field 'version': unsupported checkpoint version");
