@@ -15,5 +15,5 @@ target_link_libraries(tpgx_ppo PUBLIC tpgx_train tpgx_forest tpgx_util Eigen3::E
 set(TPGX_PPO_ARCH "native" CACHE STRING "-march= for core/ppo's numeric kernels (empty: compiler default)")
 if(TPGX_PPO_ARCH)
   set_source_files_properties(mlp.cpp loss.cpp optimizer.cpp PROPERTIES COMPILE_OPTIONS
-    "-march=${TPGX_PPO_ARCH};-Wno-maybe-uninitialized")  # GCC 12 false positive in Eigen AVX-512
+    "-march=${TPGX_PPO_ARCH};$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")  # GCC 12 false positive in Eigen AVX-512; clang has no such flag
 endif()
