@@ -175,7 +175,9 @@ int run_render(const RenderOptions& o) {
   if (o.output.empty() && o.frames.empty())
     throw ConfigError("render: give -o OUT.png, --frames DIR, or both");
   const render::TrajectoryInput input = trajectory_from_trace(load_checked_trace(o.trace, nullptr));
-  const auto [w, h] = o.size.empty() ? std::pair<int, int>{0, 0} : parse_size(o.size);
+  // Plain variables, not a structured binding: clang 14 cannot capture bindings in lambdas.
+  const std::pair<int, int> size = o.size.empty() ? std::pair<int, int>{0, 0} : parse_size(o.size);
+  const int w = size.first, h = size.second;
   if (!o.output.empty())
     as_bad_input(o.trace, [&] { render::write_trajectory_png(input, {w, h, o.step}, o.output); });
   if (!o.frames.empty()) {
