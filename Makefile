@@ -13,6 +13,7 @@ SANITIZE_CXX            ?= $(shell command -v clang++ 2>/dev/null)
 SANITIZE_CC             ?= $(shell command -v clang 2>/dev/null)
 SANITIZE_EXCLUDE_LABELS ?=
 SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:check_initialization_order=1 \
+               LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
                UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
 # Fuzzing: FUZZ_SECONDS per target; FUZZ_TARGETS to pick some (default: every target built).
@@ -37,9 +38,8 @@ build: configure
 demo: build
 	bash scripts/demo.sh $(CLI)
 
-# Every test, every label, on the Release build. The ASan + UBSan run of the suite is
-# `make test-sanitize` (not yet part of `make test`: see docs/contributing.md).
-test: test-release
+# Every test, every label: the Release build, then the whole suite again under ASan + UBSan.
+test: test-release test-sanitize
 
 test-release: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
