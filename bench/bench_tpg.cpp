@@ -79,13 +79,13 @@ void effective_lines(benchmark::State& state, bool transcendental) {
   const tpg::CompiledAgent c = tpg::compile_agent(a);
   std::int64_t lines = 0;
   for (const auto& p : c.programs) lines += p.line_count;
-  std::vector<double> memory(c.memory_size, 0.0);
+  std::vector<double> memory = tpg::make_memory(c);
+  std::vector<double> observation(c.observation_size);
   Rng rng(3);
-  for (std::uint32_t i = 0; i < c.observation_size; ++i) memory[c.observation_base + i] = rng.uniform01();
-  std::copy(c.constant_pool.begin(), c.constant_pool.end(), memory.begin() + c.observation_base + c.observation_size);
+  for (double& v : observation) v = rng.uniform01();
   std::int64_t executed = 0;
   for (auto _ : state) {
-    for (const auto& p : c.programs) benchmark::DoNotOptimize(tpg::run_program(c, p, memory.data()));
+    for (const auto& p : c.programs) benchmark::DoNotOptimize(tpg::run_program(c, p, memory.data(), observation.data()));
     executed += lines;
   }
   state.counters["effective_lines_per_second"] =

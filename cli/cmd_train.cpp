@@ -27,7 +27,7 @@ std::atomic<bool> g_stop{false};
 extern "C" void on_interrupt(int) { g_stop = true; }
 
 struct TrainOptions {
-  std::string env, params, output, checkpoint_dir, algo = "tpg", ppo_config;
+  std::string env, params, output, checkpoint_dir, algo = "tpg", ppo_config, init_population;
   std::uint64_t seed = 0, steps = 0;
   int generations = -1;
   int threads = 0;
@@ -75,16 +75,23 @@ int run_train(const TrainOptions& o) {
   tpg::Trainer trainer(setup);
 
   std::filesystem::path checkpoint;
+  bool resumed = false;
   if (!o.checkpoint_dir.empty()) {
-    std::filesystem::create_directories(o.checkpoint_dir);
     checkpoint = std::filesystem::path(o.checkpoint_dir) / "checkpoint.cbor";
     if (o.resume && std::filesystem::exists(checkpoint)) {
       trainer.load_checkpoint(checkpoint);
+      resumed = true;
       std::cerr << "resumed from " << checkpoint.string() << " after generation " << trainer.generation() << "\n";
     }
   } else if (o.resume) {
     throw tpgx::ConfigError("--resume: needs --checkpoint DIR");
   }
+  // A resumed run's checkpoint already holds the taken-over population (and says so).
+  if (!o.init_population.empty() && !resumed) {
+    trainer.start_from_population(o.init_population);
+    std::cerr << "starting from the population of " << o.init_population << "\n";
+  }
+  if (!o.checkpoint_dir.empty()) std::filesystem::create_directories(o.checkpoint_dir);
 
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
@@ -189,6 +196,10 @@ void register_train_commands(CLI::App& app, Registry& registry) {
   train->add_option("--threads", t->threads, "worker threads (default: params nbThreads, else all cores)");
   train->add_option("--checkpoint", t->checkpoint_dir, "folder for the per-generation checkpoint");
   train->add_flag("--resume", t->resume, "continue from the checkpoint in --checkpoint");
+  train->add_option("--init-population", t->init_population,
+                    "curriculum: start from the population of another run's checkpoint.cbor (any environment "
+                    "or seed, same params), every score forgotten")
+      ->check(CLI::ExistingFile);
   train->add_flag("--json", t->json, "one JSON object per generation on stdout");
 
   auto e = std::make_shared<EvalOptions>();

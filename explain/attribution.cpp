@@ -115,9 +115,7 @@ tpg::Decision StepProbe::decide(const double* observation) {
 
 double StepProbe::path_margin(const double* observation) {
   if (path_.empty()) return 0;
-  std::memcpy(state_.memory() + agent_.observation_base, observation,
-              sizeof(double) * agent_.observation_size);
-  state_.begin_decision();
+  state_.begin_decision(observation);
   tpg::NullObserver none;
   double v = kMarginClamp;
   for (const Choice& choice : path_) {

@@ -4,13 +4,27 @@
 
 namespace tpgx::tpg {
 
+namespace {
+// Marks fusable pairs greedily from the first line: the first line of a pair gets the pair's
+// handler, which also runs the second and skips it.
+void fuse_pairs(ExecLine* lines, std::uint32_t count) {
+  for (std::uint32_t l = 0; l + 1 < count; ++l) {
+    const ExecLine& first = lines[l];
+    const ExecLine& second = lines[l + 1];
+    if (fusable_index(first.op) < 0 || fusable_index(second.op) < 0) continue;
+    if (first.forward > kForwardA || second.forward != kForwardA) continue;
+    lines[l].dispatch = static_cast<std::uint8_t>(pair_dispatch(first.op, first.forward, second.op));
+    ++l;
+  }
+}
+}  // namespace
+
 CompiledAgent compile_agent(const Agent& agent) {
   CompiledAgent c;
   const std::vector<Opcode> ops = instruction_opcodes(agent);
   c.nb_registers = static_cast<std::uint32_t>(agent.nb_registers);
   c.observation_size = static_cast<std::uint32_t>(agent.observation_size);
-  c.observation_base = c.nb_registers;
-  const std::uint32_t const_base = c.observation_base + c.observation_size;
+  const std::uint32_t const_base = c.nb_registers;
   const std::uint32_t nconst = static_cast<std::uint32_t>(agent.nb_constants);
 
   for (std::size_t p = 0; p < agent.programs.size(); ++p) {
@@ -27,7 +41,7 @@ CompiledAgent compile_agent(const Agent& agent) {
       switch (o.source) {
         case kRegisters: return o.location % c.nb_registers;
         case kConstants: return pool_offset + o.location % nconst;
-        default: return c.observation_base + o.location % c.observation_size;
+        default: return kObservationOperand | (o.location % c.observation_size);
       }
     };
     for (std::size_t l = 0; l < prog.lines.size(); ++l) {
@@ -36,9 +50,16 @@ CompiledAgent compile_agent(const Agent& agent) {
       const Opcode op = ops[line.instruction];
       const std::uint32_t a = resolve(line.operands[0]);
       const std::uint32_t b = opcode_arity(op) > 1 ? resolve(line.operands[1]) : a;
-      c.lines.push_back({op, line.destination, a, b});
+      std::uint8_t forward = 0;
+      if (c.lines.size() > ep.first_line) {
+        const std::uint32_t previous = c.lines.back().destination;
+        if (a == previous) forward |= kForwardA;
+        if (opcode_arity(op) > 1 && b == previous) forward |= kForwardB;
+      }
+      c.lines.push_back({op, line.destination, forward, static_cast<std::uint8_t>(single_dispatch(op, forward)), a, b});
     }
     ep.line_count = static_cast<std::uint32_t>(c.lines.size()) - ep.first_line;
+    fuse_pairs(c.lines.data() + ep.first_line, ep.line_count);
     // Registers read before being written need their reset; r0 too when nothing writes it.
     std::vector<char> written(c.nb_registers, 0), needs_zero(c.nb_registers, 0);
     for (std::uint32_t l = ep.first_line; l < ep.first_line + ep.line_count; ++l) {
@@ -67,6 +88,12 @@ CompiledAgent compile_agent(const Agent& agent) {
   c.roots = agent.roots;
   c.memory_size = const_base + static_cast<std::uint32_t>(c.constant_pool.size());
   return c;
+}
+
+std::vector<double> make_memory(const CompiledAgent& agent) {
+  std::vector<double> memory(agent.memory_size, 0.0);
+  std::copy(agent.constant_pool.begin(), agent.constant_pool.end(), memory.begin() + agent.nb_registers);
+  return memory;
 }
 
 }  // namespace tpgx::tpg

@@ -17,15 +17,12 @@ namespace tpgx::tpg {
 class DecisionState {
  public:
   explicit DecisionState(const CompiledAgent& agent)
-      : memory_(agent.memory_size, 0.0), bid_(agent.programs.size(), 0.0),
-        stamp_(agent.programs.size(), 0) {
-    std::copy(agent.constant_pool.begin(), agent.constant_pool.end(),
-              memory_.begin() + agent.observation_base + agent.observation_size);
-  }
-  double* memory() { return memory_.data(); }
+      : memory_(make_memory(agent)), bid_(agent.programs.size(), 0.0), stamp_(agent.programs.size(), 0) {}
 
-  // Starts a new decision: forgets cached bids (by advancing the stamp).
-  void begin_decision() {
+  // Starts a new decision on `observation` (read in place, so it must outlive the decision):
+  // forgets cached bids (by advancing the stamp).
+  void begin_decision(const double* observation) {
+    observation_ = observation;
     if (++now_ == 0) {
       std::fill(stamp_.begin(), stamp_.end(), 0);
       now_ = 1;
@@ -36,7 +33,7 @@ class DecisionState {
   double bid(const CompiledAgent& agent, std::uint32_t program, Observer& observer) {
     if (stamp_[program] == now_) return bid_[program];
     stamp_[program] = now_;
-    const double raw = run_program(agent, agent.programs[program], memory_.data());
+    const double raw = run_program(agent, agent.programs[program], memory_.data(), observation_);
     bid_[program] = raw;
     observer.on_program(program, raw);
     return raw;
@@ -47,6 +44,7 @@ class DecisionState {
   std::vector<double> bid_;
   std::vector<std::uint32_t> stamp_;
   std::uint32_t now_ = 0;
+  const double* observation_ = nullptr;
 };
 
 struct Decision {
@@ -79,9 +77,7 @@ Decision decide(const CompiledAgent& agent, DecisionState& state, VertexRef root
     d.path_length = 1;
     return d;
   }
-  std::memcpy(state.memory() + agent.observation_base, observation,
-              sizeof(double) * agent.observation_size);
-  state.begin_decision();
+  state.begin_decision(observation);
   std::uint32_t team = root.index;
   std::uint32_t length = 1;
   while (true) {

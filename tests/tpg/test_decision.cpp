@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "core/tpg/compiled_agent.hpp"
 #include "core/tpg/decision.hpp"
 #include "core/tpg/program_analysis.hpp"
+#include "core/util/rng.hpp"
 
 namespace tpgx::tpg {
 namespace {
@@ -129,6 +131,79 @@ TEST(Interpreter, InstructionSemantics) {
   EXPECT_EQ(apply_opcode(Opcode::ln, 0.0, 0), -INFINITY);
   EXPECT_EQ(study_instruction_names().size(), 11u);
   EXPECT_EQ(study_instruction_names()[6], "ln");
+}
+
+// The reference: every line, introns included, in order, on zeroed registers, with the
+// instruction values of apply_opcode and operands resolved as documented (location modulo the
+// source's size).
+double reference_result(const Agent& a, const Program& p, const std::vector<double>& obs) {
+  std::vector<double> reg(static_cast<std::size_t>(a.nb_registers), 0.0);
+  const std::vector<Opcode> ops = instruction_opcodes(a);
+  auto value = [&](const Operand& o) {
+    switch (o.source) {
+      case kRegisters: return reg[o.location % reg.size()];
+      case kConstants: return p.constants[o.location % p.constants.size()];
+      default: return obs[o.location % obs.size()];
+    }
+  };
+  for (const Line& l : p.lines) {
+    const Opcode op = ops[l.instruction];
+    const double x = value(l.operands[0]);
+    reg[l.destination] = apply_opcode(op, x, opcode_arity(op) > 1 ? value(l.operands[1]) : x);
+  }
+  return reg[0];
+}
+
+bool same_value(double x, double y) {
+  return (std::isnan(x) && std::isnan(y)) || std::memcmp(&x, &y, sizeof x) == 0;
+}
+
+// Random programs rich in chains (the shapes that forwarding and fused pairs handle) give the
+// reference's result bit for bit; the test also checks that every handler kind was exercised.
+TEST(Interpreter, ForwardingAndFusedPairsMatchTheLineByLineReference) {
+  Agent a;
+  a.observation_size = 72;
+  a.actions = {{0, "a"}};
+  Rng rng(11);
+  for (int p = 0; p < 400; ++p) {
+    Program prog;
+    for (int k = 0; k < a.nb_constants; ++k) prog.constants.push_back(rng.uniform01() * 4.0 - 2.0);
+    const int length = 1 + static_cast<int>(rng.below(40));
+    for (int l = 0; l < length; ++l) {
+      Line line;
+      line.instruction = static_cast<std::uint8_t>(rng.below(11));
+      // Few registers, so that lines read what the previous one wrote.
+      line.destination = static_cast<std::uint8_t>(rng.below(3));
+      for (Operand& o : line.operands) {
+        const auto source = static_cast<std::uint8_t>(rng.below(4) == 0 ? kObservation : rng.below(4) == 0 ? kConstants : kRegisters);
+        o = {source, static_cast<std::uint16_t>(source == kRegisters ? rng.below(3) : rng.below(100))};
+      }
+      prog.lines.push_back(line);
+    }
+    a.programs.push_back(prog);
+  }
+  const CompiledAgent c = compile_agent(a);
+  int pairs = 0, forwarded_a = 0, forwarded_b = 0;
+  for (const ExecLine& l : c.lines) {
+    pairs += l.dispatch >= kPairDispatchBase;
+    forwarded_a += (l.forward & kForwardA) != 0;
+    forwarded_b += (l.forward & kForwardB) != 0;
+  }
+  EXPECT_GT(pairs, 30);
+  EXPECT_GT(forwarded_a, 100);
+  EXPECT_GT(forwarded_b, 100);
+  std::vector<double> memory = make_memory(c);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<double> obs(72);
+    for (double& v : obs) v = trial == 0 ? 0.0 : rng.uniform01() * 6.0 - 1.0;
+    for (std::size_t p = 0; p < a.programs.size(); ++p) {
+      // Garbage in the registers: the interpreter must not depend on what a previous run left.
+      for (std::uint32_t r = 0; r < c.nb_registers; ++r) memory[r] = 1e9 + r;
+      const double got = run_program(c, c.programs[p], memory.data(), obs.data());
+      const double want = reference_result(a, a.programs[p], obs);
+      ASSERT_TRUE(same_value(got, want)) << "program " << p << " trial " << trial << ": " << got << " vs " << want;
+    }
+  }
 }
 
 }  // namespace

@@ -135,16 +135,13 @@ TEST(GegelatiFixtures, BestProgramBidsAreBitExact) {
   ASSERT_EQ(order.size(), 10u);
   const ObservationTable obs = read_observation_csv(dir / "observations.csv", 72);
   const CompiledAgent compiled = compile_agent(agent);
-  std::vector<double> memory(compiled.memory_size, 0.0);
-  std::copy(compiled.constant_pool.begin(), compiled.constant_pool.end(),
-            memory.begin() + compiled.observation_base + compiled.observation_size);
+  std::vector<double> memory = make_memory(compiled);
   const auto rows = read_csv_rows(dir / "bids_best.csv");
   ASSERT_EQ(rows.size(), 5000u);
   for (const auto& row : rows) {
     const std::size_t k = std::stoul(row[0]), o = std::stoul(row[1]);
     const double expected = std::strtod(row[2].c_str(), nullptr);
-    std::copy(obs.row(o), obs.row(o) + 72, memory.begin() + compiled.observation_base);
-    const double engine = run_program(compiled, compiled.programs[order[k]], memory.data());
+    const double engine = run_program(compiled, compiled.programs[order[k]], memory.data(), obs.row(o));
     const double reference = run_all_lines(agent, agent.programs[order[k]], obs.row(o));
     ASSERT_TRUE(same_bits(engine, expected)) << "program " << k << " obs " << o << ": " << engine
                                              << " vs " << expected;

@@ -87,6 +87,66 @@ TEST(Training, CheckpointResumeGivesTheSameAgent) {
   fs::remove_all(dir);
 }
 
+// Curriculum: a run on static100 starts from a static50 run's population, forgets its scores,
+// records where it came from, and is as deterministic and resumable as any run.
+tpg::TrainerSetup tiny_setup_on(const std::string& env_name, std::uint64_t seed) {
+  tpg::TrainerSetup s = tiny_setup(1, seed);
+  const forest::ForestConfig env =
+      forest::load_forest_config(std::string(TPGX_SOURCE_DIR) + "/examples/envs/" + env_name + ".json");
+  s.make_environment = train::forest_environment_factory(env);
+  s.environment_description = forest::forest_config_to_json(env);
+  return s;
+}
+
+TEST(Training, CurriculumStartsFromAnotherRunsPopulation) {
+  const fs::path dir = fs::temp_directory_path() / ("tpgx_curriculum_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  {
+    tpg::Trainer t(tiny_setup(2));
+    for (int g = 0; g < 3; ++g) t.run_generation();
+    t.save_checkpoint(dir / "static50.cbor");
+  }
+  auto curriculum_run = [&](int threads, int generations) {
+    tpg::TrainerSetup setup = tiny_setup_on("static100", 5);
+    setup.threads = threads;
+    auto t = std::make_unique<tpg::Trainer>(setup);
+    t->start_from_population(dir / "static50.cbor");
+    for (int g = 0; g < generations; ++g) t->run_generation();
+    return t;
+  };
+  auto started = curriculum_run(1, 0);
+  for (const tpg::TeamRecord& rec : started->population().teams) EXPECT_EQ(rec.evaluations, 0);
+  EXPECT_GT(started->population().graph.teams.size(), 0u);
+
+  auto a = curriculum_run(1, 3);
+  const tpg::Agent agent = a->best_agent();
+  ASSERT_TRUE(agent.provenance.contains("initial_population"));
+  EXPECT_EQ(agent.provenance["initial_population"]["run_seed"], 3);
+  EXPECT_EQ(agent.provenance["initial_population"]["generations"], 3);
+  EXPECT_EQ(tpg::agent_file_text(agent), tpg::agent_file_text(curriculum_run(2, 3)->best_agent()));
+
+  // Resuming the curriculum run's own checkpoint ends with the same agent.
+  auto part = curriculum_run(1, 1);
+  part->save_checkpoint(dir / "static100.cbor");
+  tpg::Trainer resumed(tiny_setup_on("static100", 5));
+  resumed.load_checkpoint(dir / "static100.cbor");
+  for (int g = 1; g < 3; ++g) resumed.run_generation();
+  EXPECT_EQ(tpg::agent_file_text(resumed.best_agent()), tpg::agent_file_text(agent));
+
+  // Other parameters are refused, naming the field; so is a start after the first generation.
+  tpg::TrainerSetup other = tiny_setup_on("static100", 5);
+  other.params.tpg.nbRoots = 41;
+  tpg::Trainer mismatched(other);
+  try {
+    mismatched.start_from_population(dir / "static50.cbor");
+    ADD_FAILURE() << "other parameters accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("'params'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(a->start_from_population(dir / "static50.cbor"), ConfigError);
+  fs::remove_all(dir);
+}
+
 // Runs the real CLI; returns its exit status.
 int run_cli(const std::vector<std::string>& args, bool wait_for_it, pid_t* pid_out = nullptr) {
   const pid_t pid = ::fork();

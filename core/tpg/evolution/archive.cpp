@@ -19,15 +19,10 @@ std::vector<double> program_bids(const Agent& shape, const Program& program,
   one.observation_size = shape.observation_size;
   one.programs = {program};
   const CompiledAgent c = compile_agent(one);
-  std::vector<double> memory(c.memory_size, 0.0);
-  std::copy(c.constant_pool.begin(), c.constant_pool.end(),
-            memory.begin() + c.observation_base + c.observation_size);
+  std::vector<double> memory = make_memory(c);
   std::vector<double> bids;
   bids.reserve(observations.size());
-  for (const auto& obs : observations) {
-    std::copy(obs.begin(), obs.end(), memory.begin() + c.observation_base);
-    bids.push_back(run_program(c, c.programs[0], memory.data()));
-  }
+  for (const auto& obs : observations) bids.push_back(run_program(c, c.programs[0], memory.data(), obs.data()));
   return bids;
 }
 

@@ -211,6 +211,7 @@ Agent Trainer::best_agent() const {
       {"score", rec.score()},
       {"evaluations", rec.evaluations},
   };
+  if (!initial_population_.is_null()) agent.provenance["initial_population"] = initial_population_;
   return agent;
 }
 
@@ -228,22 +229,36 @@ void Trainer::save_checkpoint(const std::filesystem::path& path) const {
       {"best_score", best_score_},
       {"best_generation", best_generation_},
   };
+  if (!initial_population_.is_null()) j["initial_population"] = initial_population_;
   write_cbor_atomic(path, j);
 }
 
+namespace {
+// The checkpoint's parameters equal `wanted`, nbGenerations aside (a finished run can be continued
+// for more generations, and a curriculum stage may run its own number).
+void check_same_params(const nlohmann::json& j, const TrainParams& wanted_params, const std::string& origin) {
+  nlohmann::json saved = j.at("params"), wanted = train_params_to_json(wanted_params);
+  saved.erase("nbGenerations");
+  wanted.erase("nbGenerations");
+  if (saved != wanted) throw ConfigError(origin + ": field 'params': the checkpoint was written with other parameters");
+}
+
+nlohmann::json read_checkpoint(const std::string& origin) {
+  nlohmann::json j = read_cbor_file(origin, "checkpoint");
+  if (!j.is_object() || !j.contains("format") || j["format"] != kCheckpointFormat)
+    throw ConfigError(origin + ": field 'format': not a tpg-explain checkpoint");
+  if (!j.contains("version") || j["version"] != kCheckpointVersion)
+    throw ConfigError(origin + ": field 'version': unsupported checkpoint version");
+  return j;
+}
+}  // namespace
+
 void Trainer::load_checkpoint(const std::filesystem::path& path) {
   const std::string origin = path.string();
-  const nlohmann::json j = read_cbor_file(path, "checkpoint");
+  const nlohmann::json j = read_checkpoint(origin);
   try {
-    if (j.at("format") != kCheckpointFormat) throw ConfigError(origin + ": field 'format': not a tpg-explain checkpoint");
-    if (j.at("version") != kCheckpointVersion) throw ConfigError(origin + ": field 'version': unsupported checkpoint version");
     if (j.at("run_seed") != setup_.run_seed) throw ConfigError(origin + ": field 'run_seed': the checkpoint was written with another --seed");
-    // nbGenerations may differ: a finished run can be continued for more generations.
-    nlohmann::json saved = j.at("params"), wanted = train_params_to_json(setup_.params);
-    saved.erase("nbGenerations");
-    wanted.erase("nbGenerations");
-    if (saved != wanted)
-      throw ConfigError(origin + ": field 'params': the checkpoint was written with other parameters");
+    check_same_params(j, setup_.params, origin);
     if (j.at("environment") != setup_.environment_description)
       throw ConfigError(origin + ": field 'environment': the checkpoint was written for another environment");
     population_ = Population::from_json(j.at("population"));
@@ -252,6 +267,31 @@ void Trainer::load_checkpoint(const std::filesystem::path& path) {
     best_uid_ = j.at("best_uid").get<std::uint64_t>();
     best_score_ = j.at("best_score").get<double>();
     best_generation_ = j.at("best_generation").get<int>();
+    initial_population_ = j.contains("initial_population") ? j["initial_population"] : nlohmann::json();
+  } catch (const nlohmann::json::exception& e) {
+    throw ConfigError(origin + ": damaged checkpoint: " + e.what());
+  }
+}
+
+void Trainer::start_from_population(const std::filesystem::path& other_checkpoint) {
+  if (generation_ != 0) throw ConfigError("a population can only be taken over before the first generation");
+  const std::string origin = other_checkpoint.string();
+  const nlohmann::json j = read_checkpoint(origin);
+  try {
+    check_same_params(j, setup_.params, origin);
+    Population pop = Population::from_json(j.at("population"));
+    if (pop.graph.observation_size != population_.graph.observation_size ||
+        pop.graph.actions.size() != population_.graph.actions.size())
+      throw ConfigError(origin + ": field 'population': its observation size or action count differs from this environment's");
+    for (TeamRecord& rec : pop.teams) rec = TeamRecord{rec.uid, 0.0, 0};
+    population_ = std::move(pop);
+    archive_ = Archive(static_cast<std::size_t>(setup_.params.archiveSize));
+    best_uid_ = 0;
+    best_score_ = -1e300;
+    best_generation_ = -1;
+    initial_population_ = {{"run_seed", j.at("run_seed")},
+                           {"generations", j.at("generation")},
+                           {"environment", j.at("environment")}};
   } catch (const nlohmann::json::exception& e) {
     throw ConfigError(origin + ": damaged checkpoint: " + e.what());
   }

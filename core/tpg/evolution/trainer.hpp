@@ -58,6 +58,12 @@ class Trainer {
   // Restores a checkpoint written with the same parameters, environment and run seed
   // (throws tpgx::ConfigError otherwise).
   void load_checkpoint(const std::filesystem::path& path);
+  // Curriculum start, before the first generation: takes the population (teams and programs)
+  // of another run's checkpoint, possibly trained on another environment or with another run
+  // seed, with every score forgotten and an empty archive, so this run re-evaluates it on its
+  // own environment. The parameters must match (nbGenerations aside). The origin is recorded in
+  // this run's checkpoints and in the agent's provenance.
+  void start_from_population(const std::filesystem::path& other_checkpoint);
 
   const Population& population() const { return population_; }
 
@@ -72,6 +78,7 @@ class Trainer {
   std::uint64_t best_uid_ = 0;
   double best_score_ = -1e300;
   int best_generation_ = -1;
+  nlohmann::json initial_population_;  // null, or where start_from_population took it from
 };
 
 }  // namespace tpgx::tpg
