@@ -21,6 +21,10 @@
 #if TPGX_FUZZ_HAVE_EXPLAIN
 #include "explain/trace_json.hpp"
 #endif
+#if TPGX_FUZZ_HAVE_PPO
+#include "core/ppo/config.hpp"
+#include "core/ppo/model.hpp"
+#endif
 
 namespace tpgx::fuzz {
 
@@ -103,6 +107,32 @@ inline void run_trace_json(const std::string& text) {
     const explain::EpisodeTrace again =
         explain::trace_from_json(parse_json_text(written, "again.json"), "again.json");
     check(explain::trace_file_text(again) == written, "trace round trip");
+  } catch (const ConfigError&) {}
+}
+#endif
+
+#if TPGX_FUZZ_HAVE_PPO
+// PPO model files (docs/ppo.md): an accepted model writes back to the same text and its greedy
+// policy picks one of the environment's actions.
+inline void run_ppo_model(const std::string& text) {
+  try {
+    const ppo::PpoModel model = ppo::model_from_json(parse_json_text(text, "model.json"), "model.json");
+    const std::string written = ppo::model_to_json(model).dump();
+    const ppo::PpoModel again = ppo::model_from_json(parse_json_text(written, "again.json"), "again.json");
+    check(ppo::model_to_json(again).dump() == written, "PPO model round trip");
+    const std::vector<double> observation(static_cast<std::size_t>(model.env.n_lidar_beams), 0.5);
+    const int action = ppo::greedy_policy(model)()(observation.data());
+    check(action >= 0 && action < model.env.nb_actions, "greedy action in range");
+  } catch (const ConfigError&) {}
+}
+
+// PPO training configs (docs/ppo.md): accepted configs round-trip exactly.
+inline void run_ppo_config(const std::string& text) {
+  try {
+    const ppo::PpoConfig config = ppo::ppo_config_from_json(parse_json_text(text, "ppo.json"), "ppo.json");
+    const nlohmann::json written = ppo::ppo_config_to_json(config);
+    check(ppo::ppo_config_to_json(ppo::ppo_config_from_json(written, "again.json")) == written,
+          "PPO config round trip");
   } catch (const ConfigError&) {}
 }
 #endif

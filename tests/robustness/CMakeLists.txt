@@ -8,13 +8,17 @@ set(TPGX_ROBUSTNESS_LIBS tpgx_tpg tpgx_forest tpgx_util)
 if(TARGET tpgx_explain)
   list(APPEND TPGX_ROBUSTNESS_LIBS tpgx_explain)
 endif()
+if(TARGET tpgx_ppo)
+  list(APPEND TPGX_ROBUSTNESS_LIBS tpgx_ppo)
+endif()
 tpgx_add_test(test_robustness
   SOURCES test_fuzz_regressions.cpp test_kill_during_write.cpp
   LIBS ${TPGX_ROBUSTNESS_LIBS})
 target_include_directories(test_robustness PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(test_robustness PRIVATE
   TPGX_KILL_WRITER_PATH="$<TARGET_FILE:kill_writer>"
-  $<$<TARGET_EXISTS:tpgx_explain>:TPGX_FUZZ_HAVE_EXPLAIN=1>)
+  $<$<TARGET_EXISTS:tpgx_explain>:TPGX_FUZZ_HAVE_EXPLAIN=1>
+  $<$<TARGET_EXISTS:tpgx_ppo>:TPGX_FUZZ_HAVE_PPO=1>)
 add_dependencies(test_robustness kill_writer)
 
 tpgx_add_test(test_robustness_train

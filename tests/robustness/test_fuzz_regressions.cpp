@@ -27,6 +27,10 @@ const std::map<std::string, std::function<void(const std::string&)>>& targets() 
 #if TPGX_FUZZ_HAVE_EXPLAIN
     {"trace_json", fuzz::run_trace_json},
 #endif
+#if TPGX_FUZZ_HAVE_PPO
+    {"ppo_model", fuzz::run_ppo_model},
+    {"ppo_config", fuzz::run_ppo_config},
+#endif
   };
   return all;
 }
@@ -39,7 +43,7 @@ int replay(const fs::path& root) {
     const std::string target = target_dir.path().filename().string();
     const auto it = targets().find(target);
     if (it == targets().end()) {
-      if (target == "trace_json") continue;  // explain/ left out of this build
+      if (target == "trace_json" || target.starts_with("ppo_")) continue;  // layer left out of this build
       ADD_FAILURE() << target_dir.path() << ": no fuzz target of that name";
       continue;
     }
