@@ -13,6 +13,7 @@
 #include "core/tpg/compiled_agent.hpp"
 #include "core/tpg/decision.hpp"
 #include "core/tpg/gegelati_dot.hpp"
+#include "core/util/json_config.hpp"
 #include "explain/attribution.hpp"
 #include "explain/episode.hpp"
 #include "explain/stats.hpp"
@@ -20,7 +21,6 @@
 #include "explain/trace.hpp"
 #include "explain/trace_compare.hpp"
 #include "explain/trace_json.hpp"
-#include "core/util/json_config.hpp"
 
 namespace {
 
@@ -29,7 +29,8 @@ using namespace tpgx;
 using namespace tpgx::explain;
 
 forest::ForestConfig study_forest() {
-  return forest::load_forest_config(fs::path(TPGX_SOURCE_DIR) / "examples" / "envs" / "static50.json");
+  return forest::load_forest_config(fs::path(TPGX_SOURCE_DIR) / "examples" / "envs" /
+                                    "static50.json");
 }
 
 // The agents to measure: a bundled trained agent when there is one, the GEGELATI fixture's best
@@ -137,7 +138,8 @@ void trace_to_text(benchmark::State& state, const Fixture& f) {
 
 // What `trace --verify` does after reading the file: parse, replay, compare.
 void trace_verify(benchmark::State& state, const Fixture& f) {
-  const std::string text = trace_file_text(trace_episode(f.agent, f.compiled, f.hash, f.config, f.seed, 0));
+  const std::string text =
+      trace_file_text(trace_episode(f.agent, f.compiled, f.hash, f.config, f.seed, 0));
   for (auto _ : state) {
     const EpisodeTrace recorded = trace_from_json(parse_json_text(text, "bench"), "bench");
     const EpisodeTrace replayed = trace_episode(f.agent, f.compiled, f.hash, f.config, f.seed, 0);
@@ -173,13 +175,20 @@ void register_all() {
   for (const Subject& s : list) {
     const Fixture& f = fixtures.emplace_back(make_fixture(s));
     const std::string n = s.name;
-    benchmark::RegisterBenchmark(("episode_untraced/" + n).c_str(), episode_untraced, f)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("episode_traced/" + n).c_str(), episode_traced, f)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("episode_traced_reused/" + n).c_str(), episode_traced_reused, f)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("trace_to_text/" + n).c_str(), trace_to_text, f)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("trace_verify/" + n).c_str(), trace_verify, f)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("why_step/" + n).c_str(), why_step, f)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("stats_100_episodes/" + n).c_str(), stats_100, f)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("episode_untraced/" + n).c_str(), episode_untraced, f)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("episode_traced/" + n).c_str(), episode_traced, f)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("episode_traced_reused/" + n).c_str(), episode_traced_reused, f)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("trace_to_text/" + n).c_str(), trace_to_text, f)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("trace_verify/" + n).c_str(), trace_verify, f)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("why_step/" + n).c_str(), why_step, f)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("stats_100_episodes/" + n).c_str(), stats_100, f)
+        ->Unit(benchmark::kMillisecond);
   }
 }
 

@@ -15,7 +15,8 @@ namespace {
 using namespace tpgx;
 
 forest::ForestConfig static50() {
-  return forest::load_forest_config(std::filesystem::path(TPGX_SOURCE_DIR) / "examples/envs/static50.json");
+  return forest::load_forest_config(std::filesystem::path(TPGX_SOURCE_DIR) /
+                                    "examples/envs/static50.json");
 }
 
 // One SB3-default update (2048 steps x 16 environments, 10 epochs of minibatches of 64) per
@@ -34,8 +35,14 @@ void BM_PpoTrainingUpdate(benchmark::State& state) {
   state.counters["rollout_share"] = rollout / (rollout + train);
   state.counters["threads"] = trainer.threads();
 }
-BENCHMARK(BM_PpoTrainingUpdate)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3)
-    ->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PpoTrainingUpdate)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
 
 // One greedy decision of the study's policy network (72-64-64-40): forward pass and argmax, on
 // observations of a real episode.
@@ -55,11 +62,14 @@ void BM_PpoDecision(benchmark::State& state) {
     benchmark::DoNotOptimize(policy(observations[i].data()));
     if (++i == observations.size()) i = 0;
   }
-  state.counters["decisions_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["decisions_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["multiply_adds"] = static_cast<double>(model.policy.multiply_adds());
   state.counters["policy_parameters"] = static_cast<double>(model.policy.parameter_count());
-  state.counters["policy_bytes_float32"] = static_cast<double>(model.policy.parameter_count() * sizeof(float));
-  state.counters["model_file_bytes"] = static_cast<double>(ppo::model_to_json(model).dump(1).size() + 1);
+  state.counters["policy_bytes_float32"] =
+      static_cast<double>(model.policy.parameter_count() * sizeof(float));
+  state.counters["model_file_bytes"] =
+      static_cast<double>(ppo::model_to_json(model).dump(1).size() + 1);
 }
 BENCHMARK(BM_PpoDecision)->Unit(benchmark::kNanosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 

@@ -49,8 +49,8 @@ BENCHMARK(BM_DecideGegelatiFull)->Unit(benchmark::kMillisecond);
 
 // Programs of 96 lines that are all effective: each line writes r0 from r0 (and, for binary
 // instructions, an observation or a constant), with the study's instruction mix (values may
-// become non-finite along the chain, as in evolved programs) (`transcendental` false keeps only + - * / max
-// relu, to show the interpreter's own cost apart from libm's).
+// become non-finite along the chain, as in evolved programs) (`transcendental` false keeps only + -
+// * / max relu, to show the interpreter's own cost apart from libm's).
 tpg::Agent chain_agent(bool transcendental) {
   tpg::Agent a;
   a.actions = {{0, "a"}};
@@ -65,8 +65,9 @@ tpg::Agent chain_agent(bool transcendental) {
                                         : static_cast<std::uint8_t>(arith[rng.below(6)]);
       line.destination = 0;
       line.operands[0] = {tpg::kRegisters, 0};
-      line.operands[1] = {static_cast<std::uint8_t>(rng.below(2) ? tpg::kObservation : tpg::kConstants),
-                          static_cast<std::uint16_t>(rng.below(72))};
+      line.operands[1] = {
+          static_cast<std::uint8_t>(rng.below(2) ? tpg::kObservation : tpg::kConstants),
+          static_cast<std::uint16_t>(rng.below(72))};
       prog.lines.push_back(line);
     }
     a.programs.push_back(prog);
@@ -85,7 +86,8 @@ void effective_lines(benchmark::State& state, bool transcendental) {
   for (double& v : observation) v = rng.uniform01();
   std::int64_t executed = 0;
   for (auto _ : state) {
-    for (const auto& p : c.programs) benchmark::DoNotOptimize(tpg::run_program(c, p, memory.data(), observation.data()));
+    for (const auto& p : c.programs)
+      benchmark::DoNotOptimize(tpg::run_program(c, p, memory.data(), observation.data()));
     executed += lines;
   }
   state.counters["effective_lines_per_second"] =
@@ -99,9 +101,11 @@ BENCHMARK(BM_EffectiveLines96Arithmetic);
 // Generations of the study's setting on static50 with 2 threads (the first ones: episodes are
 // short while agents still crash early; `tpg-explain bench train` measures later generations).
 void BM_StudyGenerationsStatic50(benchmark::State& state) {
-  const auto env = forest::load_forest_config(std::string(TPGX_SOURCE_DIR) + "/examples/envs/static50.json");
+  const auto env =
+      forest::load_forest_config(std::string(TPGX_SOURCE_DIR) + "/examples/envs/static50.json");
   tpg::TrainerSetup setup;
-  setup.params = tpg::load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
+  setup.params =
+      tpg::load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
   setup.make_environment = train::forest_environment_factory(env);
   setup.run_seed = 1;
   setup.threads = 2;
@@ -117,7 +121,8 @@ void BM_StudyGenerationsStatic50(benchmark::State& state) {
     }
   }
   state.counters["env_steps_per_second"] = static_cast<double>(steps) / seconds;
-  state.counters["seconds_per_generation"] = seconds / (10.0 * static_cast<double>(state.iterations()));
+  state.counters["seconds_per_generation"] =
+      seconds / (10.0 * static_cast<double>(state.iterations()));
 }
 BENCHMARK(BM_StudyGenerationsStatic50)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 

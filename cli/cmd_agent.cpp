@@ -30,8 +30,9 @@ std::vector<std::size_t> chosen_roots(const tpg::Agent& agent, const AgentOption
     for (std::size_t r = 0; r < agent.roots.size(); ++r) roots.push_back(r);
   } else {
     if (o.root < 0 || static_cast<std::size_t>(o.root) >= agent.roots.size())
-      throw tpgx::ConfigError("--root: " + std::to_string(o.root) + " does not exist (the agent has " +
-                        std::to_string(agent.roots.size()) + " roots)");
+      throw tpgx::ConfigError("--root: " + std::to_string(o.root) +
+                              " does not exist (the agent has " +
+                              std::to_string(agent.roots.size()) + " roots)");
     roots.push_back(static_cast<std::size_t>(o.root));
   }
   return roots;
@@ -47,7 +48,8 @@ int run_import(const AgentOptions& o) {
 }
 
 int run_export(const AgentOptions& o) {
-  if (o.format != "gegelati-dot") throw tpgx::ConfigError("--format: only gegelati-dot is supported");
+  if (o.format != "gegelati-dot")
+    throw tpgx::ConfigError("--format: only gegelati-dot is supported");
   const tpg::Agent agent = load_agent_argument(o.agent);
   std::string text;
   try {
@@ -98,7 +100,8 @@ int run_bench_act(const AgentOptions& o) {
     std::uint64_t round = 0;
     for (const tpg::VertexRef& r : roots)
       for (std::size_t i = 0; i < obs.rows(); ++i) {
-        checksum += static_cast<std::uint64_t>(tpg::decide(compiled, state, r, obs.row(i)).action_id);
+        checksum +=
+            static_cast<std::uint64_t>(tpg::decide(compiled, state, r, obs.row(i)).action_id);
         ++round;
       }
     const double s = std::chrono::duration<double>(clock::now() - start).count();
@@ -108,37 +111,48 @@ int run_bench_act(const AgentOptions& o) {
   std::sort(rates.begin(), rates.end());
   const double median = rates[rates.size() / 2];
   std::cout << "root teams: " << roots.size() << ", observations: " << obs.rows()
-            << ", rounds: " << rates.size() << ", decisions: " << decisions
-            << " (checksum " << checksum << ")\n";
+            << ", rounds: " << rates.size() << ", decisions: " << decisions << " (checksum "
+            << checksum << ")\n";
   std::cout << "decisions_per_second: " << static_cast<std::uint64_t>(median) << "\n";
   return kOk;
 }
 
 void register_agent_commands(CLI::App& app, Registry& registry) {
   auto o = std::make_shared<AgentOptions>();
-  CLI::App* imp = registry.add(app, "import", "Import a GEGELATI .dot agent into a tpg-explain agent file",
-                               [o] { return run_import(*o); });
+  CLI::App* imp =
+      registry.add(app, "import", "Import a GEGELATI .dot agent into a tpg-explain agent file",
+                   [o] { return run_import(*o); });
   imp->add_option("FILE", o->agent, "GEGELATI .dot file")->required()->check(CLI::ExistingFile);
   imp->add_option("-o,--output", o->output, "agent JSON file to write")->required();
 
   CLI::App* exp = registry.add(app, "export", "Export an agent in GEGELATI's .dot format",
                                [o] { return run_export(*o); });
-  exp->add_option("AGENT", o->agent, "agent JSON (or .dot) file")->required()->check(CLI::ExistingFile);
+  exp->add_option("AGENT", o->agent, "agent JSON (or .dot) file")
+      ->required()
+      ->check(CLI::ExistingFile);
   exp->add_option("--format", o->format, "output format")->check(CLI::IsMember({"gegelati-dot"}));
   exp->add_option("-o,--output", o->output, "file to write")->required();
 
   CLI::App* act = registry.add(app, "act", "Run decisions on recorded observations (CSV out)",
                                [o] { return run_act(*o); });
-  act->add_option("AGENT", o->agent, "agent JSON or GEGELATI .dot file")->required()->check(CLI::ExistingFile);
-  act->add_option("--observations", o->observations, "CSV, one observation per line")->required()->check(CLI::ExistingFile);
+  act->add_option("AGENT", o->agent, "agent JSON or GEGELATI .dot file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  act->add_option("--observations", o->observations, "CSV, one observation per line")
+      ->required()
+      ->check(CLI::ExistingFile);
   auto* root = act->add_option("--root", o->root, "root index (default 0)");
   act->add_flag("--all-roots", o->all_roots, "every root, in root order")->excludes(root);
 
   CLI::App* bench = app.get_subcommand("bench");
   CLI::App* bact = registry.add(*bench, "act", "Decisions per second on recorded observations",
                                 [o] { return run_bench_act(*o); });
-  bact->add_option("AGENT", o->agent, "agent JSON or GEGELATI .dot file")->required()->check(CLI::ExistingFile);
-  bact->add_option("--observations", o->observations, "CSV, one observation per line")->required()->check(CLI::ExistingFile);
+  bact->add_option("AGENT", o->agent, "agent JSON or GEGELATI .dot file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  bact->add_option("--observations", o->observations, "CSV, one observation per line")
+      ->required()
+      ->check(CLI::ExistingFile);
   bact->add_option("--seconds", o->seconds, "measuring time (default 2)");
 }
 

@@ -32,7 +32,8 @@ std::string num(double v) {
   return buf;
 }
 
-std::string id_list(const std::vector<std::uint32_t>& ids, const char* prefix, std::size_t cap = 40) {
+std::string id_list(const std::vector<std::uint32_t>& ids, const char* prefix,
+                    std::size_t cap = 40) {
   if (ids.empty()) return "none";
   std::string out;
   for (std::size_t i = 0; i < ids.size() && i < cap; ++i)
@@ -68,8 +69,8 @@ int run_verify(const TraceArgs& a) {
   const tpg::Agent agent = load_agent_argument(a.agent);
   const std::string hash = tpg::agent_hash(agent);
   if (hash != recorded.agent_hash) {
-    std::cout << "differs: header, field agent_hash: recorded " << recorded.agent_hash
-              << ", agent " << a.agent << " has " << hash << "\n";
+    std::cout << "differs: header, field agent_hash: recorded " << recorded.agent_hash << ", agent "
+              << a.agent << " has " << hash << "\n";
     return kFailure;
   }
   const EpisodeTrace replayed = trace_episode(agent, recorded.config, recorded.seed, recorded.root);
@@ -85,7 +86,8 @@ int run_verify(const TraceArgs& a) {
 int run_trace(const TraceArgs& a) {
   if (!a.verify.empty()) return run_verify(a);
   if (a.agent.empty() || a.env.empty() || a.output.empty())
-    throw ConfigError("trace AGENT --env ENV.json --seed S -o TRACE.json: AGENT, --env and -o are required");
+    throw ConfigError(
+        "trace AGENT --env ENV.json --seed S -o TRACE.json: AGENT, --env and -o are required");
   const tpg::Agent agent = load_agent_argument(a.agent);
   const forest::ForestConfig config = forest::load_forest_config(a.env);
   const EpisodeTrace trace = trace_episode(agent, config, a.seed, a.root);
@@ -110,7 +112,8 @@ void print_distribution(std::ostream& out, const char* name, const Distribution&
   out << name << ": " << d.count << " values";
   if (d.count) {
     static const char* const kNames[] = {"min", "p05", "p25", "median", "p75", "p95", "max"};
-    for (std::size_t i = 0; i < d.quantiles.size(); ++i) out << ", " << kNames[i] << " " << num(d.quantiles[i]);
+    for (std::size_t i = 0; i < d.quantiles.size(); ++i)
+      out << ", " << kNames[i] << " " << num(d.quantiles[i]);
     out << "; exactly 0: " << d.zero_count << ", +inf: " << d.infinite_count;
   }
   out << "\n";
@@ -169,7 +172,8 @@ std::string stats_text(const tpg::Agent& agent, const UsageStats& s) {
 int run_stats(const StatsArgs& a) {
   const tpg::Agent agent = load_agent_argument(a.agent);
   const forest::ForestConfig config = forest::load_forest_config(a.env);
-  const UsageStats stats = collect_stats(agent, config, parse_seed_range(a.seeds, "--seeds"), a.root);
+  const UsageStats stats =
+      collect_stats(agent, config, parse_seed_range(a.seeds, "--seeds"), a.root);
   const std::string json = stats_to_json(agent, stats).dump(1) + "\n";
   if (!a.output.empty()) write_file_atomic(a.output, json);
   std::cout << (a.json ? json : stats_text(agent, stats));
@@ -186,13 +190,14 @@ struct WhyArgs {
 };
 
 std::string crossing_text(const tpg::Agent& agent, const EpisodeTrace& t, const Crossing& c) {
-  return "at " + format_double(c.threshold) + " -> action " + std::to_string(c.new_action_id) + " \"" +
-         action_vertex_label(agent, t.config, c.new_action_vertex) + "\" (" + format_double(c.before) +
-         " keeps it)";
+  return "at " + format_double(c.threshold) + " -> action " + std::to_string(c.new_action_id) +
+         " \"" + action_vertex_label(agent, t.config, c.new_action_vertex) + "\" (" +
+         format_double(c.before) + " keeps it)";
 }
 
 std::string why_text(const tpg::Agent* agent, const EpisodeTrace& t, const StepExplanation& e,
-                     const std::vector<FragileStep>& fragile, const std::vector<FidelityRow>& fidelity) {
+                     const std::vector<FragileStep>& fragile,
+                     const std::vector<FidelityRow>& fidelity) {
   const TraceStep& s = t.steps[e.step];
   std::ostringstream out;
   out << "step " << e.step << " of " << t.steps.size() << " (seed " << t.seed << ", root " << t.root
@@ -219,7 +224,8 @@ std::string why_text(const tpg::Agent* agent, const EpisodeTrace& t, const StepE
     if (e.has_agent) out << ", Shapley " << num(e.attribution.beams[i].shapley);
     out << "\n";
   }
-  out << "every other beam (" << beam_ranges(e.unread_beams) << "): attribution " << kUnreadBeamsStatement << "\n";
+  out << "every other beam (" << beam_ranges(e.unread_beams) << "): attribution "
+      << kUnreadBeamsStatement << "\n";
   if (!e.has_agent) {
     out << "attribution and thresholds: pass the trace's AGENT to compute them\n";
   } else {
@@ -230,11 +236,13 @@ std::string why_text(const tpg::Agent* agent, const EpisodeTrace& t, const StepE
         << (a.exact ? std::string("exact")
                     : "sampled, " + std::to_string(a.permutations) + " permutations, seed " +
                           std::to_string(a.sampling_seed))
-        << ", over the " << a.active_beams << " read beams not at 1.0; beams at 1.0 get exactly 0) of "
-        << kAttributedQuantity << "\n";
-    out << "  v(recorded) = " << num(a.value_all) << ", v(read beams at 1.0) = " << num(a.value_baseline)
+        << ", over the " << a.active_beams
+        << " read beams not at 1.0; beams at 1.0 get exactly 0) of " << kAttributedQuantity << "\n";
+    out << "  v(recorded) = " << num(a.value_all)
+        << ", v(read beams at 1.0) = " << num(a.value_baseline)
         << ", sum of Shapley values = " << num(sum) << "\n";
-    out << "thresholds (each beam alone, others at their recorded values; confirmed by re-running):\n";
+    out << "thresholds (each beam alone, others at their recorded values; confirmed by "
+           "re-running):\n";
     for (const BeamThreshold& th : e.thresholds) {
       out << "  beam " << th.beam << " (" << num(th.value) << "): ";
       if (!th.lower.found && !th.upper.found) {
@@ -242,7 +250,8 @@ std::string why_text(const tpg::Agent* agent, const EpisodeTrace& t, const StepE
         continue;
       }
       out << "lowering: " << (th.lower.found ? crossing_text(*agent, t, th.lower) : "no change")
-          << "; raising: " << (th.upper.found ? crossing_text(*agent, t, th.upper) : "no change") << "\n";
+          << "; raising: " << (th.upper.found ? crossing_text(*agent, t, th.upper) : "no change")
+          << "\n";
     }
   }
   out << "most fragile steps (smallest margin on the path):\n";
@@ -260,8 +269,10 @@ std::string why_text(const tpg::Agent* agent, const EpisodeTrace& t, const StepE
 
 int run_why(const WhyArgs& a) {
   const EpisodeTrace trace = load_trace(a.trace);
-  if (!a.agent_positional.empty() && !a.agent_option.empty() && a.agent_positional != a.agent_option)
-    throw ConfigError("why: two different agents given (" + a.agent_positional + ", " + a.agent_option + ")");
+  if (!a.agent_positional.empty() && !a.agent_option.empty() &&
+      a.agent_positional != a.agent_option)
+    throw ConfigError("why: two different agents given (" + a.agent_positional + ", " +
+                      a.agent_option + ")");
   const std::string agent_path = a.agent_option.empty() ? a.agent_positional : a.agent_option;
   std::unique_ptr<tpg::Agent> agent;
   if (!agent_path.empty()) {
@@ -274,8 +285,10 @@ int run_why(const WhyArgs& a) {
   if (trace.steps.empty()) throw ConfigError(a.trace + ": the trace has no step");
   const std::vector<FragileStep> fragile = fragile_steps(trace, a.fragile);
   std::size_t step = 0;
-  if (a.step >= 0) step = static_cast<std::size_t>(a.step);
-  else if (!fragile.empty()) step = fragile.front().step;
+  if (a.step >= 0)
+    step = static_cast<std::size_t>(a.step);
+  else if (!fragile.empty())
+    step = fragile.front().step;
   const StepExplanation e = explain_step(agent.get(), trace, step);
   std::vector<FidelityRow> fidelity;
   if (a.fidelity) {
@@ -290,20 +303,23 @@ int run_why(const WhyArgs& a) {
 
 void register_explain_commands(CLI::App& app, Registry& registry) {
   auto trace_args = std::make_shared<TraceArgs>();
-  CLI::App* trace = registry.add(app, "trace", "Record one episode's decisions (or --verify a trace)",
-                                 [trace_args] { return run_trace(*trace_args); });
+  CLI::App* trace =
+      registry.add(app, "trace", "Record one episode's decisions (or --verify a trace)",
+                   [trace_args] { return run_trace(*trace_args); });
   trace->add_option("agent", trace_args->agent, "Agent (.json, or a GEGELATI .dot file)");
   trace->add_option("--env", trace_args->env, "Environment config (JSON)");
   trace->add_option("--seed", trace_args->seed, "Forest seed");
   trace->add_option("--root", trace_args->root, "Root index (default 0)");
   trace->add_option("-o,--output", trace_args->output, "Trace file to write");
-  trace->add_option("--verify", trace_args->verify,
-                    "Replay TRACE.json with AGENT: exit 0 if identical, 1 naming the first difference");
+  trace->add_option(
+      "--verify", trace_args->verify,
+      "Replay TRACE.json with AGENT: exit 0 if identical, 1 naming the first difference");
 
   auto stats_args = std::make_shared<StatsArgs>();
   CLI::App* stats = registry.add(app, "stats", "Usage statistics of one root over many episodes",
                                  [stats_args] { return run_stats(*stats_args); });
-  stats->add_option("agent", stats_args->agent, "Agent (.json, or a GEGELATI .dot file)")->required();
+  stats->add_option("agent", stats_args->agent, "Agent (.json, or a GEGELATI .dot file)")
+      ->required();
   stats->add_option("--env", stats_args->env, "Environment config (JSON)")->required();
   stats->add_option("--seeds", stats_args->seeds, "Forest seeds A..B, inclusive (default 0..99)");
   stats->add_option("--root", stats_args->root, "Root index (default 0)");
@@ -311,10 +327,12 @@ void register_explain_commands(CLI::App& app, Registry& registry) {
   stats->add_option("-o,--output", stats_args->output, "Also write the JSON document to FILE");
 
   auto why_args = std::make_shared<WhyArgs>();
-  CLI::App* why = registry.add(app, "why", "Explain one decision of a trace: path, beams, attribution, thresholds",
-                               [why_args] { return run_why(*why_args); });
+  CLI::App* why = registry.add(
+      app, "why", "Explain one decision of a trace: path, beams, attribution, thresholds",
+      [why_args] { return run_why(*why_args); });
   why->add_option("trace", why_args->trace, "Trace file (from `trace`)")->required();
-  why->add_option("agent", why_args->agent_positional, "The trace's agent (needed for attribution)");
+  why->add_option("agent", why_args->agent_positional,
+                  "The trace's agent (needed for attribution)");
   why->add_option("--agent", why_args->agent_option, "The trace's agent (same as the positional)");
   why->add_option("--step", why_args->step, "Step index (default: the most fragile step)");
   why->add_option("--fragile", why_args->fragile, "How many fragile steps to list (default 10)");

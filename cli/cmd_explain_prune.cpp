@@ -28,9 +28,11 @@ int run_prune(const PruneOptions& o) {
     const auto corpus = explain::parse_seed_range(o.corpus, "--corpus-seeds");
     const auto verify = explain::parse_seed_range(o.verify, "--verify-seeds");
     if (!(corpus.last < verify.first || verify.last < corpus.first))
-      throw tpgx::ConfigError("--verify-seeds: must not overlap --corpus-seeds (verification needs unseen episodes)");
+      throw tpgx::ConfigError(
+          "--verify-seeds: must not overlap --corpus-seeds (verification needs unseen episodes)");
     if (o.root < 0) throw tpgx::ConfigError("--root: must be >= 0");
-    result = explain::prune_verified(agent, env, corpus, verify, static_cast<std::uint32_t>(o.root));
+    result =
+        explain::prune_verified(agent, env, corpus, verify, static_cast<std::uint32_t>(o.root));
   }
   const bool failed = result.verification && result.verification->divergence.has_value();
   if (o.json) {
@@ -39,7 +41,8 @@ int run_prune(const PruneOptions& o) {
     std::cout << explain::prune_report_text(result);
   }
   if (failed && !o.force) {
-    std::cerr << "not written: the pruned agent decides differently (use --force to write it anyway)\n";
+    std::cerr
+        << "not written: the pruned agent decides differently (use --force to write it anyway)\n";
     return kFailure;
   }
   tpg::save_agent(result.agent, o.output);
@@ -49,16 +52,23 @@ int run_prune(const PruneOptions& o) {
 
 void register_prune_commands(CLI::App& app, Registry& registry) {
   auto o = std::make_shared<PruneOptions>();
-  CLI::App* c = registry.add(app, "prune", "Remove what never matters, with proof (exact) or replay verification",
+  CLI::App* c = registry.add(app, "prune",
+                             "Remove what never matters, with proof (exact) or replay verification",
                              [o] { return run_prune(*o); });
-  c->add_option("AGENT", o->agent, "agent JSON or GEGELATI .dot file")->required()->check(CLI::ExistingFile);
+  c->add_option("AGENT", o->agent, "agent JSON or GEGELATI .dot file")
+      ->required()
+      ->check(CLI::ExistingFile);
   c->add_option("-o,--output", o->output, "pruned agent file to write")->required();
-  c->add_option("--tier", o->tier, "exact (default) or verified")->check(CLI::IsMember({"exact", "verified"}));
+  c->add_option("--tier", o->tier, "exact (default) or verified")
+      ->check(CLI::IsMember({"exact", "verified"}));
   c->add_option("--env", o->env, "environment config (tier verified)")->check(CLI::ExistingFile);
-  c->add_option("--corpus-seeds", o->corpus, "episodes whose never-winning edges are removed (default 0..99)");
-  c->add_option("--verify-seeds", o->verify, "separate episodes replayed side by side (default 100..199)");
+  c->add_option("--corpus-seeds", o->corpus,
+                "episodes whose never-winning edges are removed (default 0..99)");
+  c->add_option("--verify-seeds", o->verify,
+                "separate episodes replayed side by side (default 100..199)");
   c->add_option("--root", o->root, "root index (tier verified; default 0)");
-  c->add_flag("--force", o->force, "write the pruned agent even if verification found a divergence");
+  c->add_flag("--force", o->force,
+              "write the pruned agent even if verification found a divergence");
   c->add_flag("--json", o->json, "the prune report as JSON");
 }
 

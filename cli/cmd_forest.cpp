@@ -24,8 +24,11 @@ struct ForestOptions {
 nlohmann::ordered_json forest_json(const forest::ForestConfig& config, std::uint64_t seed,
                                    const std::vector<forest::Tree>& trees) {
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
-  for (const forest::Tree& t : trees) list.push_back({{"x", t.x}, {"y", t.y}, {"r", t.r}, {"vx", t.vx}});
-  return {{"version", 1}, {"seed", seed}, {"env", forest::forest_config_to_json(config)},
+  for (const forest::Tree& t : trees)
+    list.push_back({{"x", t.x}, {"y", t.y}, {"r", t.r}, {"vx", t.vx}});
+  return {{"version", 1},
+          {"seed", seed},
+          {"env", forest::forest_config_to_json(config)},
           {"trees", std::move(list)}};
 }
 

@@ -60,11 +60,13 @@ int run_train(const TrainOptions& o) {
   tpg::TrainParams params = tpg::load_train_params(o.params);
   if (o.generations >= 0) params.nbGenerations = o.generations;
   if (params.tpg.nbActions != 0 && params.tpg.nbActions != env.nb_actions)
-    throw tpgx::ConfigError(o.params + ": field 'mutation.tpg.nbActions': " + std::to_string(params.tpg.nbActions) +
-                      " does not match the environment's " + std::to_string(env.nb_actions) + " actions");
+    throw tpgx::ConfigError(
+        o.params + ": field 'mutation.tpg.nbActions': " + std::to_string(params.tpg.nbActions) +
+        " does not match the environment's " + std::to_string(env.nb_actions) + " actions");
   if (params.maxNbActionsPerEval > env.max_steps)
-    std::cerr << "note: maxNbActionsPerEval " << params.maxNbActionsPerEval << " > the environment's max_steps "
-              << env.max_steps << ": episodes end at " << env.max_steps << "\n";
+    std::cerr << "note: maxNbActionsPerEval " << params.maxNbActionsPerEval
+              << " > the environment's max_steps " << env.max_steps << ": episodes end at "
+              << env.max_steps << "\n";
   tpg::TrainerSetup setup;
   setup.params = params;
   setup.make_environment = train::forest_environment_factory(env);
@@ -81,7 +83,8 @@ int run_train(const TrainOptions& o) {
     if (o.resume && std::filesystem::exists(checkpoint)) {
       trainer.load_checkpoint(checkpoint);
       resumed = true;
-      std::cerr << "resumed from " << checkpoint.string() << " after generation " << trainer.generation() << "\n";
+      std::cerr << "resumed from " << checkpoint.string() << " after generation "
+                << trainer.generation() << "\n";
     }
   } else if (o.resume) {
     throw tpgx::ConfigError("--resume: needs --checkpoint DIR");
@@ -101,38 +104,45 @@ int run_train(const TrainOptions& o) {
   while (trainer.generation() < params.nbGenerations && !g_stop) {
     const tpg::GenerationReport r = trainer.run_generation();
     if (!checkpoint.empty()) trainer.save_checkpoint(checkpoint);
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const int done_here = trainer.generation() - first;
     const double remaining = elapsed / done_here * (params.nbGenerations - trainer.generation());
     const double steps_per_s = r.seconds > 0 ? static_cast<double>(r.env_steps) / r.seconds : 0;
     char line[256];
-    std::snprintf(line, sizeof line,
-                  "gen %d/%d  best %.3f  mean %.3f  min %.3f  kept %.3f  %.0f steps/s  elapsed %s  left %s",
-                  r.generation + 1, params.nbGenerations, r.best_score, r.mean_score, r.min_score,
-                  r.best_ever, steps_per_s, format_duration(elapsed).c_str(),
-                  format_duration(remaining).c_str());
-    if (tty) std::cerr << "\r\033[K" << line << std::flush;
-    else std::cerr << line << "\n";
+    std::snprintf(
+        line, sizeof line,
+        "gen %d/%d  best %.3f  mean %.3f  min %.3f  kept %.3f  %.0f steps/s  elapsed %s  left %s",
+        r.generation + 1, params.nbGenerations, r.best_score, r.mean_score, r.min_score,
+        r.best_ever, steps_per_s, format_duration(elapsed).c_str(),
+        format_duration(remaining).c_str());
+    if (tty)
+      std::cerr << "\r\033[K" << line << std::flush;
+    else
+      std::cerr << line << "\n";
     if (o.json) {
-      nlohmann::json j = {{"generation", r.generation}, {"best", r.best_score}, {"mean", r.mean_score},
-                          {"min", r.min_score}, {"kept_best", r.best_ever}, {"env_steps", r.env_steps},
-                          {"seconds", r.seconds}, {"steps_per_second", steps_per_s},
-                          {"roots", r.nb_roots}, {"teams", r.nb_teams}, {"programs", r.nb_programs},
-                          {"threads", setup.threads}, {"elapsed", elapsed}};
+      nlohmann::json j = {{"generation", r.generation}, {"best", r.best_score},
+                          {"mean", r.mean_score},       {"min", r.min_score},
+                          {"kept_best", r.best_ever},   {"env_steps", r.env_steps},
+                          {"seconds", r.seconds},       {"steps_per_second", steps_per_s},
+                          {"roots", r.nb_roots},        {"teams", r.nb_teams},
+                          {"programs", r.nb_programs},  {"threads", setup.threads},
+                          {"elapsed", elapsed}};
       std::cout << j.dump() << std::endl;
     }
   }
   if (tty) std::cerr << "\n";
   if (g_stop) {
     std::cerr << "interrupted after generation " << trainer.generation()
-              << (checkpoint.empty() ? " (no --checkpoint: nothing saved)\n"
-                                     : "; resume with --checkpoint " + o.checkpoint_dir + " --resume\n");
+              << (checkpoint.empty()
+                      ? " (no --checkpoint: nothing saved)\n"
+                      : "; resume with --checkpoint " + o.checkpoint_dir + " --resume\n");
     return 130;
   }
   const tpg::Agent agent = trainer.best_agent();
   tpg::save_agent(agent, o.output);
-  std::cerr << "wrote " << o.output << ": score " << trainer.best_score() << ", " << agent.teams.size()
-            << " teams, " << agent.programs.size() << " programs\n";
+  std::cerr << "wrote " << o.output << ": score " << trainer.best_score() << ", "
+            << agent.teams.size() << " teams, " << agent.programs.size() << " programs\n";
   return kOk;
 }
 
@@ -147,8 +157,9 @@ train::PolicyFactory eval_policy(const EvalOptions& o, const forest::ForestConfi
   if (is_ppo_model_file(o.agent)) return ppo_policy_from_file(o.agent);
   const tpg::Agent agent = load_agent_argument(o.agent);
   if (agent.observation_size != env.n_lidar_beams)
-    throw tpgx::ConfigError(o.agent + ": the agent reads " + std::to_string(agent.observation_size) +
-                            " values but " + o.env + " has " + std::to_string(env.n_lidar_beams) + " beams");
+    throw tpgx::ConfigError(o.agent + ": the agent reads " +
+                            std::to_string(agent.observation_size) + " values but " + o.env +
+                            " has " + std::to_string(env.n_lidar_beams) + " beams");
   if (o.root < 0 || static_cast<std::size_t>(o.root) >= agent.roots.size())
     throw tpgx::ConfigError("--root: " + std::to_string(o.root) + " does not exist");
   return train::agent_policy(agent, static_cast<std::size_t>(o.root));
@@ -157,14 +168,17 @@ train::PolicyFactory eval_policy(const EvalOptions& o, const forest::ForestConfi
 int run_eval(const EvalOptions& o) {
   const forest::ForestConfig env = forest::load_forest_config(o.env);
   const SeedRange seeds = parse_seed_range(o.seeds);
-  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const train::EvalSummary s = train::evaluate(env, seeds.first, seeds.last, eval_policy(o, env), threads);
+  const int threads = o.threads > 0
+                          ? o.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const train::EvalSummary s =
+      train::evaluate(env, seeds.first, seeds.last, eval_policy(o, env), threads);
   if (!o.episodes_csv.empty()) {
     std::ostringstream csv;
     csv << "seed,outcome,final_y,steps,tpg_score\n";
     for (const auto& e : s.episodes)
-      csv << e.seed << "," << forest::outcome_name(e.outcome) << "," << e.final_y << "," << e.steps << ","
-          << e.tpg_score << "\n";
+      csv << e.seed << "," << forest::outcome_name(e.outcome) << "," << e.final_y << "," << e.steps
+          << "," << e.tpg_score << "\n";
     write_file_atomic(o.episodes_csv, csv.str());
   }
   if (o.json) {
@@ -176,7 +190,8 @@ int run_eval(const EvalOptions& o) {
     return kOk;
   }
   std::printf("episodes: %zu (seeds %llu..%llu)\n", s.episodes.size(),
-              static_cast<unsigned long long>(seeds.first), static_cast<unsigned long long>(seeds.last));
+              static_cast<unsigned long long>(seeds.first),
+              static_cast<unsigned long long>(seeds.last));
   std::printf("goals: %d collisions: %d truncations: %d\n", s.goals, s.collisions, s.truncations);
   std::printf("accuracy: %.1f%% distance: %.2f m\n", 100.0 * s.accuracy, s.mean_final_y);
   return kOk;
@@ -184,28 +199,44 @@ int run_eval(const EvalOptions& o) {
 
 void register_train_commands(CLI::App& app, Registry& registry) {
   auto t = std::make_shared<TrainOptions>();
-  CLI::App* train = registry.add(app, "train", "Train an agent on a drone forest", [t] { return run_train(*t); });
-  train->add_option("--algo", t->algo, "tpg (default) or ppo")->check(CLI::IsMember({"tpg", "ppo"}));
-  train->add_option("--config", t->ppo_config, "PPO config JSON (--algo ppo; default: SB3's defaults)")->check(CLI::ExistingFile);
+  CLI::App* train =
+      registry.add(app, "train", "Train an agent on a drone forest", [t] { return run_train(*t); });
+  train->add_option("--algo", t->algo, "tpg (default) or ppo")
+      ->check(CLI::IsMember({"tpg", "ppo"}));
+  train
+      ->add_option("--config", t->ppo_config,
+                   "PPO config JSON (--algo ppo; default: SB3's defaults)")
+      ->check(CLI::ExistingFile);
   train->add_option("--steps", t->steps, "environment steps to train (--algo ppo)");
-  train->add_option("--env", t->env, "environment config JSON")->required()->check(CLI::ExistingFile);
-  train->add_option("--params", t->params, "GEGELATI params.json (--algo tpg)")->check(CLI::ExistingFile);
+  train->add_option("--env", t->env, "environment config JSON")
+      ->required()
+      ->check(CLI::ExistingFile);
+  train->add_option("--params", t->params, "GEGELATI params.json (--algo tpg)")
+      ->check(CLI::ExistingFile);
   train->add_option("--seed", t->seed, "run seed")->required();
   train->add_option("-o,--output", t->output, "agent file to write")->required();
   train->add_option("--generations", t->generations, "override nbGenerations");
-  train->add_option("--threads", t->threads, "worker threads (default: params nbThreads, else all cores)");
+  train->add_option("--threads", t->threads,
+                    "worker threads (default: params nbThreads, else all cores)");
   train->add_option("--checkpoint", t->checkpoint_dir, "folder for the per-generation checkpoint");
   train->add_flag("--resume", t->resume, "continue from the checkpoint in --checkpoint");
-  train->add_option("--init-population", t->init_population,
-                    "curriculum: start from the population of another run's checkpoint.cbor (any environment "
-                    "or seed, same params), every score forgotten")
+  train
+      ->add_option(
+          "--init-population", t->init_population,
+          "curriculum: start from the population of another run's checkpoint.cbor (any environment "
+          "or seed, same params), every score forgotten")
       ->check(CLI::ExistingFile);
   train->add_flag("--json", t->json, "one JSON object per generation on stdout");
 
   auto e = std::make_shared<EvalOptions>();
-  CLI::App* eval = registry.add(app, "eval", "The study's metrics of an agent over a seed range", [e] { return run_eval(*e); });
-  eval->add_option("AGENT", e->agent, "TPG agent JSON, GEGELATI .dot file or PPO model JSON")->required()->check(CLI::ExistingFile);
-  eval->add_option("--env", e->env, "environment config JSON")->required()->check(CLI::ExistingFile);
+  CLI::App* eval = registry.add(app, "eval", "The study's metrics of an agent over a seed range",
+                                [e] { return run_eval(*e); });
+  eval->add_option("AGENT", e->agent, "TPG agent JSON, GEGELATI .dot file or PPO model JSON")
+      ->required()
+      ->check(CLI::ExistingFile);
+  eval->add_option("--env", e->env, "environment config JSON")
+      ->required()
+      ->check(CLI::ExistingFile);
   eval->add_option("--seeds", e->seeds, "forest seeds A..B (default 0..99)");
   eval->add_option("--root", e->root, "root index (default 0)");
   eval->add_option("--threads", e->threads, "threads (default: all cores)");

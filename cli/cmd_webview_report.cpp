@@ -23,10 +23,12 @@ int run_report(ReportArgs a) {
   const auto start = std::chrono::steady_clock::now();
   const tpg::Agent agent = load_agent_argument(a.agent);
   const forest::ForestConfig config = forest::load_forest_config(a.env);
-  if (!a.stats_seeds.empty()) a.options.stats_seeds = explain::parse_seed_range(a.stats_seeds, "--stats-seeds");
+  if (!a.stats_seeds.empty())
+    a.options.stats_seeds = explain::parse_seed_range(a.stats_seeds, "--stats-seeds");
   a.options.agent_origin = a.agent;
   const webview::ReportFiles report = webview::write_report(agent, config, a.options, a.output);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cerr << "report: " << report.steps << " steps, attribution for " << report.explained_steps
             << " of them, " << report.bytes() / 1024 << " KiB in " << seconds << " s\n";
   std::cout << (std::filesystem::absolute(a.output) / "index.html").string() << "\n";
@@ -35,19 +37,27 @@ int run_report(ReportArgs a) {
 
 void register_report_commands(CLI::App& app, Registry& registry) {
   auto a = std::make_shared<ReportArgs>();
-  CLI::App* report = registry.add(app, "report",
-                                  "Write an HTML report of one episode (a directory that opens offline)",
-                                  [a] { return run_report(*a); });
-  report->add_option("agent", a->agent, "Agent (.json, or a GEGELATI .dot file)")->required()->check(CLI::ExistingFile);
-  report->add_option("--env", a->env, "Environment config (JSON)")->required()->check(CLI::ExistingFile);
+  CLI::App* report = registry.add(
+      app, "report", "Write an HTML report of one episode (a directory that opens offline)",
+      [a] { return run_report(*a); });
+  report->add_option("agent", a->agent, "Agent (.json, or a GEGELATI .dot file)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  report->add_option("--env", a->env, "Environment config (JSON)")
+      ->required()
+      ->check(CLI::ExistingFile);
   report->add_option("--seed", a->options.seed, "Forest seed (default 0)");
   report->add_option("--root", a->options.root, "Root index (default 0)");
-  report->add_option("-o,--output", a->output, "Report directory to write (replaced atomically)")->required();
-  report->add_option("--stats-seeds", a->stats_seeds, "Seeds A..B of the usage statistics (default: --seed)");
-  report->add_option("--fragile", a->options.fragile_count, "How many fragile decisions to list (default 20)");
-  report->add_option("--explain-steps", a->options.explained_steps_cap,
-                     "Precompute attribution for every step up to N steps, else for the fragile ones and N evenly "
-                     "spaced ones (default 1200)");
+  report->add_option("-o,--output", a->output, "Report directory to write (replaced atomically)")
+      ->required();
+  report->add_option("--stats-seeds", a->stats_seeds,
+                     "Seeds A..B of the usage statistics (default: --seed)");
+  report->add_option("--fragile", a->options.fragile_count,
+                     "How many fragile decisions to list (default 20)");
+  report->add_option(
+      "--explain-steps", a->options.explained_steps_cap,
+      "Precompute attribution for every step up to N steps, else for the fragile ones and N evenly "
+      "spaced ones (default 1200)");
 }
 
 const CommandRegistrar kReg(70, register_report_commands);

@@ -12,9 +12,9 @@ namespace tpgx::cli {
 // Exit statuses a script can test.
 enum ExitCode : int {
   kOk = 0,
-  kFailure = 1,     // the work ran and its answer is "no" (verification failed, ...)
-  kBadInput = 2,    // a bad or missing file, field or argument
-  kInternal = 3,    // an unexpected error
+  kFailure = 1,   // the work ran and its answer is "no" (verification failed, ...)
+  kBadInput = 2,  // a bad or missing file, field or argument
+  kInternal = 3,  // an unexpected error
 };
 
 struct Registry {

@@ -13,7 +13,9 @@ std::vector<std::pair<int, RegisterFn>>& registrars() {
 }
 }  // namespace
 
-CommandRegistrar::CommandRegistrar(int order, RegisterFn fn) { registrars().emplace_back(order, fn); }
+CommandRegistrar::CommandRegistrar(int order, RegisterFn fn) {
+  registrars().emplace_back(order, fn);
+}
 
 void register_all_commands(CLI::App& app, Registry& registry) {
   auto list = registrars();

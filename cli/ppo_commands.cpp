@@ -34,7 +34,8 @@ int run_ppo_training(const PpoTrainRequest& q) {
   if (q.steps == 0) throw ConfigError("--steps: required for --algo ppo (total environment steps)");
   if (q.output.empty()) throw ConfigError("-o: required");
   const forest::ForestConfig env = forest::load_forest_config(q.env);
-  const ppo::PpoConfig config = q.config.empty() ? ppo::PpoConfig{} : ppo::load_ppo_config(q.config);
+  const ppo::PpoConfig config =
+      q.config.empty() ? ppo::PpoConfig{} : ppo::load_ppo_config(q.config);
   ppo::PpoTrainer trainer({config, env, q.seed, q.threads});
 
   std::filesystem::path checkpoint;
@@ -43,7 +44,8 @@ int run_ppo_training(const PpoTrainRequest& q) {
     checkpoint = std::filesystem::path(q.checkpoint_dir) / "checkpoint.cbor";
     if (q.resume && std::filesystem::exists(checkpoint)) {
       trainer.load_checkpoint(checkpoint);
-      std::cerr << "resumed from " << checkpoint.string() << " after " << trainer.steps() << " steps\n";
+      std::cerr << "resumed from " << checkpoint.string() << " after " << trainer.steps()
+                << " steps\n";
     }
   } else if (q.resume) {
     throw ConfigError("--resume: needs --checkpoint DIR");
@@ -63,33 +65,53 @@ int run_ppo_training(const PpoTrainRequest& q) {
     if (!checkpoint.empty()) trainer.save_checkpoint(checkpoint);
     const bool last = static_cast<std::uint64_t>(r.update) == total_updates;
     if (config.eval_every > 0 && (r.update % config.eval_every == 0 || last)) {
-      const train::EvalSummary s = train::evaluate(env, 0, static_cast<std::uint64_t>(config.eval_episodes - 1),
-                                                   ppo::greedy_policy(trainer.model()), trainer.threads());
+      const train::EvalSummary s =
+          train::evaluate(env, 0, static_cast<std::uint64_t>(config.eval_episodes - 1),
+                          ppo::greedy_policy(trainer.model()), trainer.threads());
       accuracy = s.accuracy;
       distance = s.mean_final_y;
     }
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double rate = r.rollout_seconds + r.train_seconds > 0 ? per_update / (r.rollout_seconds + r.train_seconds) : 0;
-    const double left = elapsed / static_cast<double>(r.steps - first) * static_cast<double>(total_updates * per_update - r.steps);
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double rate = r.rollout_seconds + r.train_seconds > 0
+                            ? per_update / (r.rollout_seconds + r.train_seconds)
+                            : 0;
+    const double left = elapsed / static_cast<double>(r.steps - first) *
+                        static_cast<double>(total_updates * per_update - r.steps);
     char line[320];
     char eval[64] = "";
-    if (accuracy >= 0) std::snprintf(eval, sizeof eval, "  eval %.0f%% %.1f m", 100 * accuracy, distance);
+    if (accuracy >= 0)
+      std::snprintf(eval, sizeof eval, "  eval %.0f%% %.1f m", 100 * accuracy, distance);
     std::snprintf(line, sizeof line,
-                  "update %ld/%llu  steps %llu  episodes %ld  return %.2f  goals %.0f%%%s  %.0f steps/s  elapsed %s  left %s",
-                  r.update, static_cast<unsigned long long>(total_updates), static_cast<unsigned long long>(r.steps),
-                  r.episodes, r.mean_return, 100 * r.goal_rate, eval, rate, clock_text(elapsed).c_str(),
+                  "update %ld/%llu  steps %llu  episodes %ld  return %.2f  goals %.0f%%%s  %.0f "
+                  "steps/s  elapsed %s  left %s",
+                  r.update, static_cast<unsigned long long>(total_updates),
+                  static_cast<unsigned long long>(r.steps), r.episodes, r.mean_return,
+                  100 * r.goal_rate, eval, rate, clock_text(elapsed).c_str(),
                   clock_text(left).c_str());
-    if (tty) std::cerr << "\r\033[K" << line << std::flush;
-    else std::cerr << line << "\n";
+    if (tty)
+      std::cerr << "\r\033[K" << line << std::flush;
+    else
+      std::cerr << line << "\n";
     if (q.json) {
-      nlohmann::json j = {{"update", r.update}, {"steps", r.steps}, {"episodes", r.episodes},
-                          {"mean_return", r.mean_return}, {"mean_length", r.mean_length},
-                          {"goal_rate", r.goal_rate}, {"collision_rate", r.collision_rate},
-                          {"policy_loss", r.policy_loss}, {"value_loss", r.value_loss}, {"entropy", r.entropy},
-                          {"approx_kl", r.approx_kl}, {"clip_fraction", r.clip_fraction},
-                          {"explained_variance", r.explained_variance}, {"rollout_seconds", r.rollout_seconds},
-                          {"train_seconds", r.train_seconds}, {"steps_per_second", rate},
-                          {"threads", trainer.threads()}, {"elapsed", elapsed}};
+      nlohmann::json j = {{"update", r.update},
+                          {"steps", r.steps},
+                          {"episodes", r.episodes},
+                          {"mean_return", r.mean_return},
+                          {"mean_length", r.mean_length},
+                          {"goal_rate", r.goal_rate},
+                          {"collision_rate", r.collision_rate},
+                          {"policy_loss", r.policy_loss},
+                          {"value_loss", r.value_loss},
+                          {"entropy", r.entropy},
+                          {"approx_kl", r.approx_kl},
+                          {"clip_fraction", r.clip_fraction},
+                          {"explained_variance", r.explained_variance},
+                          {"rollout_seconds", r.rollout_seconds},
+                          {"train_seconds", r.train_seconds},
+                          {"steps_per_second", rate},
+                          {"threads", trainer.threads()},
+                          {"elapsed", elapsed}};
       if (accuracy >= 0) {
         j["eval_accuracy"] = accuracy;
         j["eval_distance"] = distance;
@@ -102,8 +124,9 @@ int run_ppo_training(const PpoTrainRequest& q) {
   std::signal(SIGTERM, SIG_DFL);
   if (g_ppo_stop) {
     std::cerr << "interrupted after " << trainer.steps() << " steps"
-              << (checkpoint.empty() ? " (no --checkpoint: nothing saved)\n"
-                                     : "; resume with --checkpoint " + q.checkpoint_dir + " --resume\n");
+              << (checkpoint.empty()
+                      ? " (no --checkpoint: nothing saved)\n"
+                      : "; resume with --checkpoint " + q.checkpoint_dir + " --resume\n");
     return 130;
   }
   ppo::save_model(trainer.model(), q.output);

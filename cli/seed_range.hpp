@@ -17,7 +17,8 @@ inline SeedRange parse_seed_range(const std::string& text, const std::string& op
   const auto dots = text.find("..");
   auto number = [&](const std::string& s) {
     if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos)
-      throw tpgx::ConfigError(option + ": '" + text + "' is not a range A..B of non-negative integers");
+      throw tpgx::ConfigError(option + ": '" + text +
+                              "' is not a range A..B of non-negative integers");
     return std::stoull(s);
   };
   SeedRange r;

@@ -50,7 +50,10 @@ Crossing bisect(ActionAt& action_at, int original, double same, double changed) 
   for (int i = 0; i < 2200; ++i) {  // enough to reach adjacent doubles anywhere in [0, 1]
     const double mid = same + (changed - same) / 2;
     if (mid == same || mid == changed) break;
-    if (action_at(mid).action_id == original) same = mid; else changed = mid;
+    if (action_at(mid).action_id == original)
+      same = mid;
+    else
+      changed = mid;
   }
   Crossing c;
   const tpg::Decision at = action_at(changed);
@@ -65,10 +68,12 @@ Crossing bisect(ActionAt& action_at, int original, double same, double changed) 
   return c;
 }
 
-ojson crossing_json(const tpg::Agent* agent, const forest::ForestConfig& config, const char* direction,
-                    const Crossing& c) {
-  ojson j{{"direction", direction}, {"threshold", json_double<ojson>(c.threshold)},
-          {"before", json_double<ojson>(c.before)}, {"new_action", c.new_action_id},
+ojson crossing_json(const tpg::Agent* agent, const forest::ForestConfig& config,
+                    const char* direction, const Crossing& c) {
+  ojson j{{"direction", direction},
+          {"threshold", json_double<ojson>(c.threshold)},
+          {"before", json_double<ojson>(c.before)},
+          {"new_action", c.new_action_id},
           {"new_action_vertex", c.new_action_vertex}};
   if (agent) j["new_action_label"] = action_vertex_label(*agent, config, c.new_action_vertex);
   j["confirmed"] = true;
@@ -94,8 +99,8 @@ StepProbe::StepProbe(const tpg::CompiledAgent& agent, const EpisodeTrace& trace,
 
   PathRecorder recorder;
   recorder.agent = &agent;
-  const bool root_exists = root_.is_team() ? root_.index < agent.teams.size()
-                                           : root_.index < agent.action_ids.size();
+  const bool root_exists =
+      root_.is_team() ? root_.index < agent.teams.size() : root_.index < agent.action_ids.size();
   bool same = root_exists;
   if (root_exists) {
     const tpg::Decision d = tpg::decide(agent_, state_, root_, observation_.data(), recorder);
@@ -122,8 +127,12 @@ double StepProbe::path_margin(const double* observation) {
     const tpg::ExecTeam& team = agent_.teams[choice.team];
     double chosen = -kInf, other = -kInf;
     for (std::uint32_t k = 0; k < team.edge_count; ++k) {
-      const double r = tpg::ranked_bid(state_.bid(agent_, agent_.edges[team.first_edge + k].program, none));
-      if (k == choice.winner) chosen = r; else other = std::max(other, r);
+      const double r =
+          tpg::ranked_bid(state_.bid(agent_, agent_.edges[team.first_edge + k].program, none));
+      if (k == choice.winner)
+        chosen = r;
+      else
+        other = std::max(other, r);
     }
     const double margin = team.edge_count > 1 ? margin_between(chosen, other) : kInf;
     v = std::min(v, std::clamp(margin, -kMarginClamp, kMarginClamp));
@@ -158,14 +167,16 @@ Attribution attribute(StepProbe& probe, const AttributionOptions& options, std::
     std::vector<double> weight(n, 0.0);  // weight[s] = 1 / (n * C(n-1, s))
     for (std::size_t s = 0; s < n; ++s) {
       double choose = 1;
-      for (std::size_t k = 1; k <= s; ++k) choose = choose * static_cast<double>(n - 1 - s + k) / static_cast<double>(k);
+      for (std::size_t k = 1; k <= s; ++k)
+        choose = choose * static_cast<double>(n - 1 - s + k) / static_cast<double>(k);
       weight[s] = 1.0 / (static_cast<double>(n) * choose);
     }
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t bit = std::size_t{1} << i;
       for (std::size_t mask = 0; mask < v.size(); ++mask)
         if (!(mask & bit))
-          phi[i] += weight[static_cast<std::size_t>(std::popcount(mask))] * (v[mask | bit] - v[mask]);
+          phi[i] +=
+              weight[static_cast<std::size_t>(std::popcount(mask))] * (v[mask | bit] - v[mask]);
     }
   } else {
     a.exact = false;
@@ -314,7 +325,10 @@ StepExplanation explain_step(const tpg::Agent* agent, const EpisodeTrace& trace,
   e.step = static_cast<std::uint32_t>(step);
   e.read_beams = trace.read_beams(step);
   for (std::uint32_t b = 0, r = 0; b < trace.observation_size; ++b) {
-    if (r < e.read_beams.size() && e.read_beams[r] == b) ++r; else e.unread_beams.push_back(b);
+    if (r < e.read_beams.size() && e.read_beams[r] == b)
+      ++r;
+    else
+      e.unread_beams.push_back(b);
   }
   if (!agent) return e;
   const tpg::CompiledAgent compiled = tpg::compile_agent(*agent);
@@ -341,12 +355,15 @@ nlohmann::ordered_json why_to_json(const tpg::Agent* agent, const EpisodeTrace& 
     ojson edges = ojson::array();
     std::uint32_t k = 0;
     for (const EdgeBid& b : trace.edges(v))
-      edges.push_back(ojson{{"edge", k++}, {"program", b.program},
+      edges.push_back(ojson{{"edge", k++},
+                            {"program", b.program},
                             {"raw_bid", json_double<ojson>(b.raw_bid)},
                             {"ranked_bid", json_double<ojson>(b.ranked_bid)},
                             {"destination", vertex_name(b.destination)}});
-    path.push_back(ojson{{"team", v.team}, {"winner", v.winner},
-                         {"margin", json_double<ojson>(v.margin)}, {"edges", std::move(edges)}});
+    path.push_back(ojson{{"team", v.team},
+                         {"winner", v.winner},
+                         {"margin", json_double<ojson>(v.margin)},
+                         {"edges", std::move(edges)}});
   }
   j["path"] = std::move(path);
 
@@ -355,19 +372,22 @@ nlohmann::ordered_json why_to_json(const tpg::Agent* agent, const EpisodeTrace& 
   ojson read = ojson::array();
   for (std::size_t i = 0; i < e.read_beams.size(); ++i) {
     const std::uint16_t b = e.read_beams[i];
-    ojson beam{{"beam", b}, {"value", json_double<ojson>(observation[b])},
+    ojson beam{{"beam", b},
+               {"value", json_double<ojson>(observation[b])},
                {"distance", json_double<ojson>(distance[b])}};
     if (e.has_agent) beam["shapley"] = json_double<ojson>(e.attribution.beams[i].shapley);
     read.push_back(std::move(beam));
   }
   j["read_beams"] = std::move(read);
-  j["unread_beams"] = ojson{{"beams", e.unread_beams}, {"attribution", 0}, {"statement", kUnreadBeamsStatement}};
+  j["unread_beams"] =
+      ojson{{"beams", e.unread_beams}, {"attribution", 0}, {"statement", kUnreadBeamsStatement}};
 
   if (e.has_agent) {
     const Attribution& a = e.attribution;
     double sum = 0;
     for (const BeamAttribution& b : a.beams) sum += b.shapley;
-    ojson attr{{"quantity", kAttributedQuantity}, {"baseline", kBeamBaseline},
+    ojson attr{{"quantity", kAttributedQuantity},
+               {"baseline", kBeamBaseline},
                {"margin_clamp", kMarginClamp},
                {"method", a.exact ? "exact" : "permutation sampling"},
                {"players", a.active_beams}};
@@ -396,13 +416,18 @@ nlohmann::ordered_json why_to_json(const tpg::Agent* agent, const EpisodeTrace& 
   }
   ojson frag = ojson::array();
   for (const FragileStep& f : fragile)
-    frag.push_back(ojson{{"step", f.step}, {"margin", json_double<ojson>(f.margin)}, {"team", f.team},
-                         {"action", f.action_id}, {"action_label", f.action_label}});
+    frag.push_back(ojson{{"step", f.step},
+                         {"margin", json_double<ojson>(f.margin)},
+                         {"team", f.team},
+                         {"action", f.action_id},
+                         {"action_label", f.action_label}});
   j["fragile_steps"] = std::move(frag);
   if (!fidelity.empty()) {
     ojson rows = ojson::array();
     for (const FidelityRow& r : fidelity)
-      rows.push_back(ojson{{"k", r.k}, {"steps", r.steps}, {"top_change_rate", r.top_change_rate},
+      rows.push_back(ojson{{"k", r.k},
+                           {"steps", r.steps},
+                           {"top_change_rate", r.top_change_rate},
                            {"random_change_rate", r.random_change_rate}});
     j["fidelity"] = std::move(rows);
   }

@@ -54,10 +54,10 @@ class StepProbe {
 };
 
 struct AttributionOptions {
-  std::size_t exact_cap = 12;      // exact Shapley values up to this many players (read beams
-                                   // not at the baseline; beams at it get exactly 0)
-  std::size_t permutations = 2000; // permutation samples above the cap
-  std::uint64_t seed = 0;          // sampling stream (mixed with the trace seed and the step)
+  std::size_t exact_cap = 12;       // exact Shapley values up to this many players (read beams
+                                    // not at the baseline; beams at it get exactly 0)
+  std::size_t permutations = 2000;  // permutation samples above the cap
+  std::uint64_t seed = 0;           // sampling stream (mixed with the trace seed and the step)
 };
 
 struct BeamAttribution {
@@ -67,12 +67,12 @@ struct BeamAttribution {
 };
 
 struct Attribution {
-  bool exact = true;                // exact when active_beams <= exact_cap
-  std::size_t active_beams = 0;     // read beams not recorded at the baseline (the players)
-  std::size_t permutations = 0;     // when sampled
-  std::uint64_t sampling_seed = 0;  // when sampled
-  double value_all = 0;       // v(recorded observation)
-  double value_baseline = 0;  // v(every read beam at kBeamBaseline)
+  bool exact = true;                   // exact when active_beams <= exact_cap
+  std::size_t active_beams = 0;        // read beams not recorded at the baseline (the players)
+  std::size_t permutations = 0;        // when sampled
+  std::uint64_t sampling_seed = 0;     // when sampled
+  double value_all = 0;                // v(recorded observation)
+  double value_baseline = 0;           // v(every read beam at kBeamBaseline)
   std::vector<BeamAttribution> beams;  // the read beams, ascending
 };
 
@@ -103,8 +103,8 @@ std::vector<BeamThreshold> counterfactual_thresholds(StepProbe& probe);
 
 struct FragileStep {
   std::uint32_t step = 0;
-  double margin = 0;          // the smallest margin along the step's path
-  std::uint32_t team = 0;     // where it is
+  double margin = 0;       // the smallest margin along the step's path
+  std::uint32_t team = 0;  // where it is
   int action_id = 0;
   std::string action_label;
 };
@@ -116,9 +116,9 @@ std::vector<FragileStep> fragile_steps(const EpisodeTrace& trace, std::size_t co
 // change the action more often than setting k random read beams to it.
 struct FidelityRow {
   std::size_t k = 0;
-  std::uint64_t steps = 0;       // steps with more than k read beams
-  double top_change_rate = 0;    // fraction of those steps where the top-k change the action
-  double random_change_rate = 0; // the same for k random read beams (mean of 16 draws a step)
+  std::uint64_t steps = 0;        // steps with more than k read beams
+  double top_change_rate = 0;     // fraction of those steps where the top-k change the action
+  double random_change_rate = 0;  // the same for k random read beams (mean of 16 draws a step)
 };
 // Over every step of the trace (or `max_steps` evenly spaced ones when nonzero).
 std::vector<FidelityRow> fidelity_check(const tpg::CompiledAgent& agent, const EpisodeTrace& trace,
@@ -129,7 +129,7 @@ struct StepExplanation {
   std::uint32_t step = 0;
   std::vector<std::uint16_t> read_beams;
   std::vector<std::uint32_t> unread_beams;  // every other beam: attribution exactly 0
-  bool has_agent = false;  // attribution and thresholds need the agent
+  bool has_agent = false;                   // attribution and thresholds need the agent
   Attribution attribution;
   std::vector<BeamThreshold> thresholds;
 };

@@ -26,7 +26,8 @@ Graph build_graph(const tpg::Agent& agent, const Layout& layout) {
   Graph g(layout.sink() + 1);
   for (std::size_t t = 0; t < agent.teams.size(); ++t)
     for (const tpg::Edge& e : agent.teams[t].edges) boost::add_edge(t, layout.of(e.destination), g);
-  for (std::size_t a = 0; a < layout.actions; ++a) boost::add_edge(layout.teams + a, layout.sink(), g);
+  for (std::size_t a = 0; a < layout.actions; ++a)
+    boost::add_edge(layout.teams + a, layout.sink(), g);
   return g;
 }
 
@@ -92,7 +93,8 @@ GraphStructure analyse_structure(const tpg::Agent& agent, tpg::VertexRef root) {
   // The dominators of the sink, walked up to the root.
   if (!seen[layout.sink()]) return s;  // no action reachable (not a valid agent)
   for (Vertex v = idom[compact[layout.sink()]]; v != none; v = idom[v]) {
-    if (original[v] < layout.teams) s.dominator_teams.push_back(static_cast<std::uint32_t>(original[v]));
+    if (original[v] < layout.teams)
+      s.dominator_teams.push_back(static_cast<std::uint32_t>(original[v]));
     if (original[v] == start) break;
   }
   std::reverse(s.dominator_teams.begin(), s.dominator_teams.end());

@@ -73,22 +73,27 @@ BidInterval apply_interval(tpg::Opcode op, const BidInterval& a, const BidInterv
   const bool nan_in = a.may_nan || (arity == 2 && b.may_nan);
   switch (op) {
     case Opcode::add:
-      return corners(a, b, [](double x, double y) { return x + y; }, nan_in);
+      return corners(
+          a, b, [](double x, double y) { return x + y; }, nan_in);
     case Opcode::minus:
-      return corners(a, b, [](double x, double y) { return x - y; }, nan_in);
+      return corners(
+          a, b, [](double x, double y) { return x - y; }, nan_in);
     case Opcode::mult: {
-      const bool zero_times_inf = (contains_zero(a) && has_infinite_end(b)) ||
-                                  (contains_zero(b) && has_infinite_end(a));
-      BidInterval r = corners(a, b, [](double x, double y) { return x * y; }, nan_in || zero_times_inf);
+      const bool zero_times_inf =
+          (contains_zero(a) && has_infinite_end(b)) || (contains_zero(b) && has_infinite_end(a));
+      BidInterval r = corners(
+          a, b, [](double x, double y) { return x * y; }, nan_in || zero_times_inf);
       // A zero inside one operand with an infinite end on the other: 0 and both signs possible.
       if (zero_times_inf) r = {std::min(r.lo, 0.0), std::max(r.hi, 0.0), true};
-      if (contains_zero(a) || contains_zero(b)) r = {std::min(r.lo, 0.0), std::max(r.hi, 0.0), r.may_nan};
+      if (contains_zero(a) || contains_zero(b))
+        r = {std::min(r.lo, 0.0), std::max(r.hi, 0.0), r.may_nan};
       return r;
     }
     case Opcode::div: {
       if (contains_zero(b)) return whole(true);  // x/+-0 = +-inf, 0/0 = NaN
       const bool inf_over_inf = has_infinite_end(a) && has_infinite_end(b);
-      BidInterval r = corners(a, b, [](double x, double y) { return x / y; }, nan_in || inf_over_inf);
+      BidInterval r = corners(
+          a, b, [](double x, double y) { return x / y; }, nan_in || inf_over_inf);
       if (contains_zero(a)) r = {std::min(r.lo, 0.0), std::max(r.hi, 0.0), r.may_nan};
       if (inf_over_inf) r = whole(true);
       return r;
@@ -123,19 +128,22 @@ BidInterval apply_interval(tpg::Opcode op, const BidInterval& a, const BidInterv
   return whole(true);
 }
 
-BidInterval program_bid_bounds(const tpg::Agent& agent, const tpg::Program& program,
-                               double obs_lo, double obs_hi) {
+BidInterval program_bid_bounds(const tpg::Agent& agent, const tpg::Program& program, double obs_lo,
+                               double obs_hi) {
   const tpg::ProgramAnalysis analysis = tpg::analyse_program(agent, program);
   const std::vector<tpg::Opcode> ops = tpg::instruction_opcodes(agent);
-  std::vector<BidInterval> reg(static_cast<std::size_t>(agent.nb_registers), BidInterval{0, 0, false});
+  std::vector<BidInterval> reg(static_cast<std::size_t>(agent.nb_registers),
+                               BidInterval{0, 0, false});
   auto operand = [&](const tpg::Operand& o) -> BidInterval {
     switch (o.source) {
-      case tpg::kRegisters: return reg[o.location % agent.nb_registers];
+      case tpg::kRegisters:
+        return reg[o.location % agent.nb_registers];
       case tpg::kConstants: {
         const double c = program.constants[o.location % agent.nb_constants];
         return std::isnan(c) ? nan_only() : BidInterval{c, c, false};
       }
-      default: return {obs_lo, obs_hi, false};
+      default:
+        return {obs_lo, obs_hi, false};
     }
   };
   for (std::size_t l = 0; l < program.lines.size(); ++l) {

@@ -8,7 +8,8 @@
 
 namespace tpgx::explain {
 
-nlohmann::ordered_json document_header(const char* format, int version, const std::string& agent_hash) {
+nlohmann::ordered_json document_header(const char* format, int version,
+                                       const std::string& agent_hash) {
   nlohmann::ordered_json j;
   j["format"] = format;
   j["version"] = version;
@@ -18,8 +19,10 @@ nlohmann::ordered_json document_header(const char* format, int version, const st
 
 nlohmann::ordered_json uav_state_json(double time, double x, double y, double vx, double vy) {
   using ojson = nlohmann::ordered_json;
-  return ojson{{"time", json_double<ojson>(time)}, {"x", json_double<ojson>(x)},
-               {"y", json_double<ojson>(y)}, {"vx", json_double<ojson>(vx)},
+  return ojson{{"time", json_double<ojson>(time)},
+               {"x", json_double<ojson>(x)},
+               {"y", json_double<ojson>(y)},
+               {"vx", json_double<ojson>(vx)},
                {"vy", json_double<ojson>(vy)}};
 }
 
@@ -39,9 +42,7 @@ JsonReader JsonReader::operator[](const char* key) const {
   return JsonReader(*it, origin_, child);
 }
 
-bool JsonReader::has(const char* key) const {
-  return value_.is_object() && value_.contains(key);
-}
+bool JsonReader::has(const char* key) const { return value_.is_object() && value_.contains(key); }
 
 JsonReader JsonReader::at(std::size_t index) const {
   const std::string child = path_ + "[" + std::to_string(index) + "]";

@@ -20,7 +20,8 @@ Json json_double(double value) {
 }
 
 // The first keys of every explain document (trace, stats, why): format, version, agent_hash.
-nlohmann::ordered_json document_header(const char* format, int version, const std::string& agent_hash);
+nlohmann::ordered_json document_header(const char* format, int version,
+                                       const std::string& agent_hash);
 // A UAV state {time, x, y, vx, vy} (why's "state", the trace's "final").
 nlohmann::ordered_json uav_state_json(double time, double x, double y, double vx, double vy);
 

@@ -9,8 +9,8 @@
 #include "core/tpg/compiled_agent.hpp"
 #include "core/tpg/decision.hpp"
 #include "core/tpg/program_analysis.hpp"
-#include "core/util/json_config.hpp"
 #include "core/util/csv.hpp"
+#include "core/util/json_config.hpp"
 #include "explain/interval_bounds.hpp"
 #include "explain/json_values.hpp"
 
@@ -113,7 +113,8 @@ void apply(PruneResult& result, const std::string& name, Agent next) {
 void exact_steps(PruneResult& r) {
   apply(r, "exact: unreachable teams and programs", reachable(r.agent));
   apply(r, "exact: intron lines", strip_introns(r.agent));
-  apply(r, "exact: edges that can never win (interval bounds)", reachable(remove_interval_losers(r.agent)));
+  apply(r, "exact: edges that can never win (interval bounds)",
+        reachable(remove_interval_losers(r.agent)));
   std::size_t collapsed = 0;
   Agent next = reachable(collapse_single_edge_teams(r.agent, collapsed));
   apply(r, "exact: one-edge teams collapsed", std::move(next));
@@ -159,7 +160,8 @@ AgentSize measure(const Agent& a) {
   return s;
 }
 
-Agent remove_edges(const Agent& a, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges) {
+Agent remove_edges(const Agent& a,
+                   const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges) {
   Agent out = a;
   std::set<std::pair<std::uint32_t, std::uint32_t>> doomed(edges.begin(), edges.end());
   for (std::uint32_t t = 0; t < out.teams.size(); ++t) {
@@ -270,8 +272,12 @@ PruneResult prune_verified(const Agent& agent, const forest::ForestConfig& confi
 
 namespace {
 nlohmann::ordered_json size_json(const AgentSize& s) {
-  return {{"teams", s.teams}, {"edges", s.edges}, {"programs", s.programs}, {"lines", s.lines},
-          {"effective_lines", s.effective_lines}, {"beams_read", s.beams_read}};
+  return {{"teams", s.teams},
+          {"edges", s.edges},
+          {"programs", s.programs},
+          {"lines", s.lines},
+          {"effective_lines", s.effective_lines},
+          {"beams_read", s.beams_read}};
 }
 }  // namespace
 
@@ -285,23 +291,34 @@ nlohmann::ordered_json prune_report_json(const PruneResult& r, const std::string
   doc["after"] = size_json(measure(r.agent));
   nlohmann::ordered_json tiers = nlohmann::ordered_json::array();
   for (const TierReport& t : r.tiers)
-    tiers.push_back({{"step", t.tier}, {"removed_teams", t.removed_teams}, {"removed_edges", t.removed_edges},
-                     {"removed_programs", t.removed_programs}, {"removed_lines", t.removed_lines},
-                     {"collapsed_teams", t.collapsed_teams}, {"beams_no_longer_read", t.beams_no_longer_read},
+    tiers.push_back({{"step", t.tier},
+                     {"removed_teams", t.removed_teams},
+                     {"removed_edges", t.removed_edges},
+                     {"removed_programs", t.removed_programs},
+                     {"removed_lines", t.removed_lines},
+                     {"collapsed_teams", t.collapsed_teams},
+                     {"beams_no_longer_read", t.beams_no_longer_read},
                      {"after", size_json(t.after)}});
   doc["steps"] = tiers;
   if (r.verification) {
     const Verification& v = *r.verification;
-    nlohmann::ordered_json vj = {{"seeds", {v.seeds.first, v.seeds.last}}, {"episodes", v.episodes},
-                                 {"steps", v.steps}, {"identical", !v.divergence.has_value()}};
+    nlohmann::ordered_json vj = {{"seeds", {v.seeds.first, v.seeds.last}},
+                                 {"episodes", v.episodes},
+                                 {"steps", v.steps},
+                                 {"identical", !v.divergence.has_value()}};
     if (v.divergence) {
       const Divergence& d = *v.divergence;
-      nlohmann::ordered_json ob = nlohmann::ordered_json::array(), pb = nlohmann::ordered_json::array();
+      nlohmann::ordered_json ob = nlohmann::ordered_json::array(),
+                             pb = nlohmann::ordered_json::array();
       for (double x : d.original_bids) ob.push_back(json_double<nlohmann::ordered_json>(x));
       for (double x : d.pruned_bids) pb.push_back(json_double<nlohmann::ordered_json>(x));
-      vj["first_divergence"] = {{"seed", d.seed}, {"step", d.step}, {"team", d.team},
-                                {"original_action", d.original_action}, {"pruned_action", d.pruned_action},
-                                {"original_root_bids", ob}, {"pruned_root_bids", pb}};
+      vj["first_divergence"] = {{"seed", d.seed},
+                                {"step", d.step},
+                                {"team", d.team},
+                                {"original_action", d.original_action},
+                                {"pruned_action", d.pruned_action},
+                                {"original_root_bids", ob},
+                                {"pruned_root_bids", pb}};
     }
     doc["verification"] = vj;
   }
@@ -318,8 +335,8 @@ std::string prune_report_text(const PruneResult& r) {
   size(r.before);
   out << "\n";
   for (const TierReport& t : r.tiers) {
-    out << "  " << t.tier << ": -" << t.removed_teams << " teams, -" << t.removed_edges << " edges, -"
-        << t.removed_programs << " programs, -" << t.removed_lines << " lines";
+    out << "  " << t.tier << ": -" << t.removed_teams << " teams, -" << t.removed_edges
+        << " edges, -" << t.removed_programs << " programs, -" << t.removed_lines << " lines";
     if (t.collapsed_teams) out << " (" << t.collapsed_teams << " teams collapsed)";
     if (!t.beams_no_longer_read.empty()) {
       out << "; beams no longer read:";
@@ -333,8 +350,8 @@ std::string prune_report_text(const PruneResult& r) {
   if (r.verification) {
     const Verification& v = *r.verification;
     if (!v.divergence) {
-      out << "verification: identical on " << v.episodes << " episodes (" << v.steps << " steps, seeds "
-          << v.seeds.first << ".." << v.seeds.last << ")\n";
+      out << "verification: identical on " << v.episodes << " episodes (" << v.steps
+          << " steps, seeds " << v.seeds.first << ".." << v.seeds.last << ")\n";
     } else {
       const Divergence& d = *v.divergence;
       out << "verification FAILED: seed " << d.seed << ", step " << d.step << ": original action "

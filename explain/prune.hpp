@@ -35,7 +35,7 @@ struct Divergence {
   std::uint64_t seed = 0;
   std::uint32_t step = 0;
   int original_action = 0, pruned_action = 0;
-  std::uint32_t team = 0;                        // first team of the original path whose winner differs
+  std::uint32_t team = 0;  // first team of the original path whose winner differs
   std::vector<double> original_bids, pruned_bids;  // that team's raw bids in both agents
 };
 
@@ -66,6 +66,7 @@ nlohmann::ordered_json prune_report_json(const PruneResult& result, const std::s
 std::string prune_report_text(const PruneResult& result);
 
 // Pieces, for tests: removing edges by (team, edge index) then what becomes unreachable.
-tpg::Agent remove_edges(const tpg::Agent& agent, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges);
+tpg::Agent remove_edges(const tpg::Agent& agent,
+                        const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges);
 
 }  // namespace tpgx::explain

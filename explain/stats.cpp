@@ -23,7 +23,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Counts through tpg::decide's observer hooks; keeps every margin for the distributions.
 class StatsRecorder : public NullRecorder {
  public:
-  StatsRecorder(const tpg::CompiledAgent& agent, UsageStats& stats) : agent_(agent), stats_(stats) {}
+  StatsRecorder(const tpg::CompiledAgent& agent, UsageStats& stats)
+      : agent_(agent), stats_(stats) {}
 
   void before_decision(const forest::ForestEnv& /*env*/) { smallest_margin_ = kInf; }
   void on_team(std::uint32_t team) {
@@ -85,8 +86,11 @@ ojson distribution_json(const Distribution& d) {
   ojson h = ojson::array();
   for (std::size_t b = 0; b < d.histogram.size(); ++b)
     h.push_back(ojson{{"bin", histogram_bin_label(b)}, {"count", d.histogram[b]}});
-  return ojson{{"count", d.count}, {"zeros", d.zero_count}, {"infinite", d.infinite_count},
-               {"quantiles", std::move(q)}, {"histogram", std::move(h)}};
+  return ojson{{"count", d.count},
+               {"zeros", d.zero_count},
+               {"infinite", d.infinite_count},
+               {"quantiles", std::move(q)},
+               {"histogram", std::move(h)}};
 }
 
 ojson id_list(const std::vector<std::uint32_t>& ids) { return ojson(ids); }
@@ -96,7 +100,8 @@ ojson id_list(const std::vector<std::uint32_t>& ids) { return ojson(ids); }
 SeedRange parse_seed_range(const std::string& text, const std::string& what) {
   auto parse = [&](const std::string& s) -> std::uint64_t {
     if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 19)
-      throw ConfigError(what + ": expected A..B or A with non-negative integers, found '" + text + "'");
+      throw ConfigError(what + ": expected A..B or A with non-negative integers, found '" + text +
+                        "'");
     return std::stoull(s);
   };
   SeedRange r;
@@ -107,8 +112,7 @@ SeedRange parse_seed_range(const std::string& text, const std::string& what) {
     r.first = parse(text.substr(0, dots));
     r.last = parse(text.substr(dots + 2));
   }
-  if (r.last < r.first)
-    throw ConfigError(what + ": the range '" + text + "' is empty (B < A)");
+  if (r.last < r.first) throw ConfigError(what + ": the range '" + text + "' is empty (B < A)");
   return r;
 }
 
@@ -139,8 +143,10 @@ std::string histogram_bin_label(std::size_t bin) {
   // (1e(k-1), 1e k] for k = bin - 7, printed as "(1e-03, 1e-02]" and "(1, 1e+01]".
   const int k = static_cast<int>(bin) - 7;
   auto decade = [](int e, char* out, std::size_t size) {
-    if (e == 0) std::snprintf(out, size, "1");
-    else std::snprintf(out, size, "1e%c%02d", e < 0 ? '-' : '+', std::abs(e));
+    if (e == 0)
+      std::snprintf(out, size, "1");
+    else
+      std::snprintf(out, size, "1e%c%02d", e < 0 ? '-' : '+', std::abs(e));
   };
   char low[16], high[16], label[40];
   decade(k - 1, low, sizeof low);
@@ -199,7 +205,8 @@ UsageStats collect_stats(const tpg::Agent& agent, const forest::ForestConfig& co
   tpg::DecisionState state(compiled);
   StatsRecorder recorder(compiled, s);
   for (std::uint64_t seed = seeds.first;; ++seed) {
-    const forest::Outcome outcome = play_episode(compiled, state, env, seed, s.root_vertex, recorder);
+    const forest::Outcome outcome =
+        play_episode(compiled, state, env, seed, s.root_vertex, recorder);
     ++s.outcomes[static_cast<std::size_t>(outcome)];
     ++s.episodes;
     if (seed == seeds.last) break;
@@ -218,7 +225,8 @@ nlohmann::ordered_json stats_to_json(const tpg::Agent& agent, const UsageStats& 
   j["episodes"] = s.episodes;
   j["decisions"] = s.decisions;
   ojson outcomes = ojson::object();
-  for (forest::Outcome o : {forest::Outcome::Collision, forest::Outcome::Goal, forest::Outcome::Truncated})
+  for (forest::Outcome o :
+       {forest::Outcome::Collision, forest::Outcome::Goal, forest::Outcome::Truncated})
     outcomes[forest::outcome_name(o)] = s.outcomes[static_cast<std::size_t>(o)];
   j["outcomes"] = std::move(outcomes);
   j["structure"] = ojson{{"max_team_depth", s.structure.max_team_depth},
@@ -227,9 +235,11 @@ nlohmann::ordered_json stats_to_json(const tpg::Agent& agent, const UsageStats& 
 
   ojson teams = ojson::array();
   for (std::uint32_t t = 0; t < agent.teams.size(); ++t) {
-    ojson team{{"team", t}, {"reachable", static_cast<bool>(s.structure.reachable[t])},
+    ojson team{{"team", t},
+               {"reachable", static_cast<bool>(s.structure.reachable[t])},
                {"visits", s.team_visits[t]}};
-    team["depth"] = s.structure.depth[t] == kUnreachable ? ojson(nullptr) : ojson(s.structure.depth[t]);
+    team["depth"] =
+        s.structure.depth[t] == kUnreachable ? ojson(nullptr) : ojson(s.structure.depth[t]);
     const int idom = s.structure.immediate_dominator[t];
     team["immediate_dominator"] = idom == kUnreachable ? ojson(nullptr) : ojson(idom);
     teams.push_back(std::move(team));
@@ -240,34 +250,41 @@ nlohmann::ordered_json stats_to_json(const tpg::Agent& agent, const UsageStats& 
   for (std::uint32_t e = 0; e < s.edge_wins.size(); ++e) {
     const std::uint32_t t = s.edge_team[e], k = e - s.edge_first[t];
     const tpg::Edge& edge = agent.teams[t].edges[k];
-    edges.push_back(ojson{{"team", t}, {"edge", k}, {"program", edge.program},
-                          {"destination", vertex_name(edge.destination)}, {"wins", s.edge_wins[e]}});
+    edges.push_back(ojson{{"team", t},
+                          {"edge", k},
+                          {"program", edge.program},
+                          {"destination", vertex_name(edge.destination)},
+                          {"wins", s.edge_wins[e]}});
   }
   j["edges"] = std::move(edges);
 
   ojson programs = ojson::array();
   for (std::uint32_t p = 0; p < agent.programs.size(); ++p) {
     const tpg::ProgramAnalysis a = tpg::analyse_program(agent, agent.programs[p]);
-    programs.push_back(ojson{{"program", p}, {"executions", s.program_executions[p]},
+    programs.push_back(ojson{{"program", p},
+                             {"executions", s.program_executions[p]},
                              {"effective_lines", a.effective_count},
-                             {"lines", agent.programs[p].lines.size()}, {"read_set", a.read_set}});
+                             {"lines", agent.programs[p].lines.size()},
+                             {"read_set", a.read_set}});
   }
   j["programs"] = std::move(programs);
 
   const double decisions = static_cast<double>(std::max<std::uint64_t>(s.decisions, 1));
   ojson beams = ojson::array();
   for (std::uint32_t b = 0; b < s.beam_reads_by_execution.size(); ++b)
-    beams.push_back(ojson{{"beam", b},
-                          {"reads_by_execution", s.beam_reads_by_execution[b]},
-                          {"reads_by_win", s.beam_reads_by_win[b]},
-                          {"execution_reads_per_decision", s.beam_reads_by_execution[b] / decisions},
-                          {"win_reads_per_decision", s.beam_reads_by_win[b] / decisions}});
+    beams.push_back(
+        ojson{{"beam", b},
+              {"reads_by_execution", s.beam_reads_by_execution[b]},
+              {"reads_by_win", s.beam_reads_by_win[b]},
+              {"execution_reads_per_decision", s.beam_reads_by_execution[b] / decisions},
+              {"win_reads_per_decision", s.beam_reads_by_win[b] / decisions}});
   j["beams"] = std::move(beams);
 
   j["never_visited_teams"] = id_list(s.never_visited_teams());
   ojson never_won = ojson::array();
   for (std::uint32_t e : s.never_winning_edges())
-    never_won.push_back(ojson{{"team", s.edge_team[e]}, {"edge", e - s.edge_first[s.edge_team[e]]}});
+    never_won.push_back(
+        ojson{{"team", s.edge_team[e]}, {"edge", e - s.edge_first[s.edge_team[e]]}});
   j["never_winning_edges"] = std::move(never_won);
   j["never_executed_programs"] = id_list(s.never_executed_programs(agent));
 

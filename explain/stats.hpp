@@ -55,7 +55,7 @@ struct UsageStats {
   // Per beam: executions of programs that read it, and wins of edges whose program reads it.
   std::vector<std::uint64_t> beam_reads_by_execution, beam_reads_by_win;
   std::vector<std::uint64_t> path_length_histogram;  // [k]: decisions visiting k vertices
-  Distribution visit_margin;     // the margin of every team visit
+  Distribution visit_margin;                         // the margin of every team visit
   Distribution decision_margin;  // per decision: the smallest margin along its path
   GraphStructure structure;
 

@@ -15,7 +15,8 @@ using tpg::Operand;
 
 tpg::Operand random_operand(Rng& rng, const tpg::Agent& agent) {
   const double u = rng.uniform01();
-  if (u < 0.5) return {tpg::kObservation, static_cast<std::uint16_t>(rng.below(agent.observation_size))};
+  if (u < 0.5)
+    return {tpg::kObservation, static_cast<std::uint16_t>(rng.below(agent.observation_size))};
   if (u < 0.85) return {tpg::kRegisters, static_cast<std::uint16_t>(rng.below(agent.nb_registers))};
   return {tpg::kConstants, static_cast<std::uint16_t>(rng.below(agent.nb_constants))};
 }
@@ -27,7 +28,8 @@ tpg::Program random_program(Rng& rng, const tpg::Agent& agent, int max_lines) {
     Line line;
     line.instruction = static_cast<std::uint8_t>(rng.below(agent.instruction_names.size()));
     // Mostly register 0 or 1, so that many lines are effective.
-    line.destination = static_cast<std::uint8_t>(rng.chance(0.6) ? rng.below(2) : rng.below(agent.nb_registers));
+    line.destination =
+        static_cast<std::uint8_t>(rng.chance(0.6) ? rng.below(2) : rng.below(agent.nb_registers));
     for (auto& op : line.operands) op = random_operand(rng, agent);
     p.lines.push_back(line);
   }
@@ -69,10 +71,12 @@ tpg::Agent make_random_agent(std::uint64_t seed, const RandomAgentOptions& o) {
       }
       const int later_teams = o.teams - 1 - t;
       if (later_teams > 0 && rng.chance(0.5)) {
-        edge.destination = {tpg::VertexRef::kTeam,
-                            static_cast<std::uint32_t>(t + 1 + static_cast<int>(rng.below(later_teams)))};
+        edge.destination = {
+            tpg::VertexRef::kTeam,
+            static_cast<std::uint32_t>(t + 1 + static_cast<int>(rng.below(later_teams)))};
       } else {
-        edge.destination = {tpg::VertexRef::kAction, static_cast<std::uint32_t>(rng.below(agent.actions.size()))};
+        edge.destination = {tpg::VertexRef::kAction,
+                            static_cast<std::uint32_t>(rng.below(agent.actions.size()))};
       }
       team.edges.push_back(edge);
     }
@@ -88,10 +92,12 @@ tpg::Agent make_cautious_agent() {
   forest::ForestConfig config;
   auto action = [&](int id) {
     agent.actions.push_back({id, forest::action_label(config, id)});
-    return tpg::VertexRef{tpg::VertexRef::kAction, static_cast<std::uint32_t>(agent.actions.size() - 1)};
+    return tpg::VertexRef{tpg::VertexRef::kAction,
+                          static_cast<std::uint32_t>(agent.actions.size() - 1)};
   };
   // Action ids: 10 * direction + (speed - 1); directions forward, left, backward, right.
-  const tpg::VertexRef forward = action(0), left = action(10), backward = action(20), right = action(30);
+  const tpg::VertexRef forward = action(0), left = action(10), backward = action(20),
+                       right = action(30);
   auto program = [&](std::vector<Line> lines, double constant) {
     agent.programs.push_back({std::move(lines), std::vector<double>(agent.nb_constants, constant)});
     return static_cast<std::uint32_t>(agent.programs.size() - 1);
@@ -99,12 +105,13 @@ tpg::Agent make_cautious_agent() {
   const Operand r0{tpg::kRegisters, 0}, c0{tpg::kConstants, 0};
   auto beam = [](int b) { return Operand{tpg::kObservation, static_cast<std::uint16_t>(b)}; };
   // Instruction indices of the study's set: 0 minus, 4 max.
-  const std::uint32_t front_clear = program({{0, 0, {beam(18), c0}}}, 0.5);   // obs18 - 0.5
-  const std::uint32_t front_blocked = program({{0, 0, {c0, beam(18)}}}, 0.5); // 0.5 - obs18
+  const std::uint32_t front_clear = program({{0, 0, {beam(18), c0}}}, 0.5);    // obs18 - 0.5
+  const std::uint32_t front_blocked = program({{0, 0, {c0, beam(18)}}}, 0.5);  // 0.5 - obs18
   const std::uint32_t side_open = program({{4, 0, {beam(24), beam(12)}}, {0, 0, {c0, r0}}}, 0.9);
   const std::uint32_t left_score = program({{0, 0, {beam(36), beam(0)}}}, 0);   // left - right
   const std::uint32_t right_score = program({{0, 0, {beam(0), beam(36)}}}, 0);  // right - left
-  agent.teams.push_back({{{front_clear, forward}, {side_open, {tpg::VertexRef::kTeam, 1}},
+  agent.teams.push_back({{{front_clear, forward},
+                          {side_open, {tpg::VertexRef::kTeam, 1}},
                           {front_blocked, backward}}});
   agent.teams.push_back({{{left_score, left}, {right_score, right}}});
   agent.roots = tpg::compute_roots(agent);

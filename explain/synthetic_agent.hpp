@@ -8,10 +8,10 @@
 namespace tpgx::explain {
 
 struct RandomAgentOptions {
-  int teams = 6;             // team i points only to teams j > i (acyclic); team 0 is a root
-  int action_vertices = 8;   // distinct action ids drawn from [0, env_actions)
+  int teams = 6;            // team i points only to teams j > i (acyclic); team 0 is a root
+  int action_vertices = 8;  // distinct action ids drawn from [0, env_actions)
   int min_edges = 2, max_edges = 4;
-  int max_lines = 10;        // lines per program, 1..max_lines
+  int max_lines = 10;           // lines per program, 1..max_lines
   double shared_program = 0.2;  // probability that an edge reuses an existing program
   int observation_size = 72;
   int env_actions = 40;

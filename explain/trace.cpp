@@ -125,7 +125,8 @@ EpisodeTrace trace_episode(const tpg::Agent& agent, const tpg::CompiledAgent& co
 
 void trace_episode_into(EpisodeTrace& trace, const tpg::Agent& agent,
                         const tpg::CompiledAgent& compiled, const std::string& agent_hash,
-                        const forest::ForestConfig& config, std::uint64_t seed, std::uint32_t root) {
+                        const forest::ForestConfig& config, std::uint64_t seed,
+                        std::uint32_t root) {
   check_agent_fits(agent, config);
   trace.agent_hash = agent_hash;
   trace.config = config;

@@ -18,8 +18,8 @@ namespace tpgx::explain {
 // One outgoing edge of a visited team, in the team's edge order.
 struct EdgeBid {
   std::uint32_t program = 0;
-  double raw_bid = 0;      // register 0 of the program, NaN included
-  double ranked_bid = 0;   // the value the team compares: NaN -> -inf
+  double raw_bid = 0;     // register 0 of the program, NaN included
+  double ranked_bid = 0;  // the value the team compares: NaN -> -inf
   tpg::VertexRef destination;
 };
 
@@ -47,8 +47,8 @@ struct ProgramRun {
 
 // One step: the state the decision saw, the decision, and what the action led to.
 struct TraceStep {
-  std::uint32_t step = 0;                  // steps taken before this decision
-  double time = 0, x = 0, y = 0, vx = 0, vy = 0;  // before the action
+  std::uint32_t step = 0;                          // steps taken before this decision
+  double time = 0, x = 0, y = 0, vx = 0, vy = 0;   // before the action
   std::uint32_t first_visit = 0, visit_count = 0;  // into EpisodeTrace::visits (the path)
   std::uint32_t first_run = 0, run_count = 0;      // into EpisodeTrace::runs, in run order
   int action_id = 0;
@@ -61,10 +61,10 @@ struct TraceStep {
 };
 
 struct EpisodeTrace {
-  std::string agent_hash;        // tpg::agent_hash of the agent that acted
+  std::string agent_hash;  // tpg::agent_hash of the agent that acted
   forest::ForestConfig config;
   std::uint64_t seed = 0;
-  std::uint32_t root = 0;        // index into the agent's roots
+  std::uint32_t root = 0;  // index into the agent's roots
   tpg::VertexRef root_vertex;
   std::uint32_t observation_size = 0;  // == config.n_lidar_beams
 

@@ -8,10 +8,10 @@
 namespace tpgx::explain {
 
 struct TraceDifference {
-  long step = -1;          // -1: a header field (agent hash, env, seed, root, outcome, ...)
-  std::string field;       // e.g. "path[0].edges[2].raw_bid"
-  std::string recorded;    // the value in the first trace
-  std::string replayed;    // the value in the second
+  long step = -1;                // -1: a header field (agent hash, env, seed, root, outcome, ...)
+  std::string field;             // e.g. "path[0].edges[2].raw_bid"
+  std::string recorded;          // the value in the first trace
+  std::string replayed;          // the value in the second
   std::string describe() const;  // "step 12, field path[0].winner: recorded 1, replayed 2"
 };
 

@@ -36,17 +36,21 @@ ojson step_json(const EpisodeTrace& t, std::size_t i) {
   for (const TeamVisit& v : t.path(i)) {
     ojson edges = ojson::array();
     for (const EdgeBid& b : t.edges(v))
-      edges.push_back(ojson::array({b.program, number(b.raw_bid), number(b.ranked_bid),
-                                    vertex_name(b.destination)}));
-    path.push_back(ojson{{"team", v.team}, {"edges", std::move(edges)}, {"winner", v.winner},
+      edges.push_back(ojson::array(
+          {b.program, number(b.raw_bid), number(b.ranked_bid), vertex_name(b.destination)}));
+    path.push_back(ojson{{"team", v.team},
+                         {"edges", std::move(edges)},
+                         {"winner", v.winner},
                          {"margin", number(v.margin)}});
   }
   j["path"] = std::move(path);
   ojson programs = ojson::array();
   for (const ProgramRun& r : t.programs(i)) {
     ojson reads = ojson::array();
-    for (const BeamRead& b : t.read_values(r)) reads.push_back(ojson::array({b.beam, number(b.value)}));
-    programs.push_back(ojson::array({r.program, number(r.raw_bid), r.effective_lines, std::move(reads)}));
+    for (const BeamRead& b : t.read_values(r))
+      reads.push_back(ojson::array({b.beam, number(b.value)}));
+    programs.push_back(
+        ojson::array({r.program, number(r.raw_bid), r.effective_lines, std::move(reads)}));
   }
   j["programs"] = std::move(programs);
   j["action"] = s.action_id;
@@ -94,7 +98,9 @@ forest::Outcome parse_outcome(const JsonReader& r) {
   return o;
 }
 
-std::uint32_t u32(const JsonReader& r) { return static_cast<std::uint32_t>(r.integer(0, UINT32_MAX)); }
+std::uint32_t u32(const JsonReader& r) {
+  return static_cast<std::uint32_t>(r.integer(0, UINT32_MAX));
+}
 
 void read_doubles(const JsonReader& r, std::size_t n, std::vector<double>& out) {
   r.array_size(n);
@@ -102,10 +108,10 @@ void read_doubles(const JsonReader& r, std::size_t n, std::vector<double>& out) 
 }
 
 void read_step(const JsonReader& r, EpisodeTrace& t) {
-  static const char* const kKeys[] = {"step", "time", "x", "y", "vx", "vy", "observation",
-                                      "distances", "path", "programs", "action", "action_vertex",
-                                      "action_label", "tpg_score", "ppo_reward", "ppo_return",
-                                      "outcome", nullptr};
+  static const char* const kKeys[] = {
+      "step",         "time",      "x",          "y",          "vx",      "vy",
+      "observation",  "distances", "path",       "programs",   "action",  "action_vertex",
+      "action_label", "tpg_score", "ppo_reward", "ppo_return", "outcome", nullptr};
   r.allow_only(kKeys);
   TraceStep& s = t.steps.emplace_back();
   s.step = u32(r["step"]);
@@ -133,8 +139,8 @@ void read_step(const JsonReader& r, EpisodeTrace& t) {
     for (std::size_t e = 0; e < tv.bid_count; ++e) {
       const JsonReader edge = edges.at(e);
       edge.array_size(4);
-      t.bids.push_back({u32(edge.at(0)), edge.at(1).number(), edge.at(2).number(),
-                        parse_vertex(edge.at(3))});
+      t.bids.push_back(
+          {u32(edge.at(0)), edge.at(1).number(), edge.at(2).number(), parse_vertex(edge.at(3))});
     }
     tv.winner = static_cast<std::uint32_t>(visit["winner"].integer(0, tv.bid_count - 1));
     tv.margin = visit["margin"].number();
@@ -214,9 +220,10 @@ EpisodeTrace trace_from_json(const nlohmann::json& doc, const std::string& origi
   if (version != kTraceFormatVersion)
     r["version"].fail("version " + std::to_string(version) + " is not supported (this tool reads " +
                       std::to_string(kTraceFormatVersion) + ")");
-  static const char* const kKeys[] = {"format", "version", "agent_hash", "env", "seed", "root",
-                                      "root_vertex", "observation_size", "outcome", "steps_taken",
-                                      "final", "tpg_score", "ppo_return", "steps", nullptr};
+  static const char* const kKeys[] = {
+      "format", "version",     "agent_hash",       "env",     "seed",
+      "root",   "root_vertex", "observation_size", "outcome", "steps_taken",
+      "final",  "tpg_score",   "ppo_return",       "steps",   nullptr};
   r.allow_only(kKeys);
   EpisodeTrace t;
   t.agent_hash = r["agent_hash"].string();
@@ -243,8 +250,8 @@ EpisodeTrace trace_from_json(const nlohmann::json& doc, const std::string& origi
   const JsonReader steps = r["steps"];
   const std::size_t n = steps.array_size();
   if (r["steps_taken"].uint64() != n)
-    r["steps_taken"].fail("says " + std::to_string(r["steps_taken"].uint64()) + " but 'steps' has " +
-                          std::to_string(n));
+    r["steps_taken"].fail("says " + std::to_string(r["steps_taken"].uint64()) +
+                          " but 'steps' has " + std::to_string(n));
   t.steps.reserve(n);
   t.observations.reserve(n * t.observation_size);
   t.distances.reserve(n * t.observation_size);

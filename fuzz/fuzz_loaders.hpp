@@ -116,9 +116,11 @@ inline void run_trace_json(const std::string& text) {
 // policy picks one of the environment's actions.
 inline void run_ppo_model(const std::string& text) {
   try {
-    const ppo::PpoModel model = ppo::model_from_json(parse_json_text(text, "model.json"), "model.json");
+    const ppo::PpoModel model =
+        ppo::model_from_json(parse_json_text(text, "model.json"), "model.json");
     const std::string written = ppo::model_to_json(model).dump();
-    const ppo::PpoModel again = ppo::model_from_json(parse_json_text(written, "again.json"), "again.json");
+    const ppo::PpoModel again =
+        ppo::model_from_json(parse_json_text(written, "again.json"), "again.json");
     check(ppo::model_to_json(again).dump() == written, "PPO model round trip");
     const std::vector<double> observation(static_cast<std::size_t>(model.env.n_lidar_beams), 0.5);
     const int action = ppo::greedy_policy(model)()(observation.data());
@@ -129,7 +131,8 @@ inline void run_ppo_model(const std::string& text) {
 // PPO training configs (docs/ppo.md): accepted configs round-trip exactly.
 inline void run_ppo_config(const std::string& text) {
   try {
-    const ppo::PpoConfig config = ppo::ppo_config_from_json(parse_json_text(text, "ppo.json"), "ppo.json");
+    const ppo::PpoConfig config =
+        ppo::ppo_config_from_json(parse_json_text(text, "ppo.json"), "ppo.json");
     const nlohmann::json written = ppo::ppo_config_to_json(config);
     check(ppo::ppo_config_to_json(ppo::ppo_config_from_json(written, "again.json")) == written,
           "PPO config round trip");

@@ -25,7 +25,8 @@ render::TrajectoryInput trajectory_input(const explain::EpisodeTrace& trace) {
   input.env = trace.config;
   input.seed = trace.seed;
   for (std::size_t k = 0; k < trace.steps.size(); ++k)
-    input.steps.push_back({trace.steps[k].x, trace.steps[k].y, trace.steps[k].action_id, trace.read_beams(k)});
+    input.steps.push_back(
+        {trace.steps[k].x, trace.steps[k].y, trace.steps[k].action_id, trace.read_beams(k)});
   input.end = {trace.final_x, trace.final_y};
   input.outcome = trace.outcome;
   if (trace.outcome == forest::Outcome::Collision) input.collision = input.end;
@@ -48,13 +49,15 @@ render::GraphUsage graph_usage(const tpg::Agent& agent, const explain::UsageStat
   render::GraphUsage usage;
   for (std::uint32_t t = 0; t < agent.teams.size(); ++t) {
     const auto first = stats.edge_wins.begin() + stats.edge_first[t];
-    usage.edge_wins.emplace_back(first, first + static_cast<std::ptrdiff_t>(agent.teams[t].edges.size()));
+    usage.edge_wins.emplace_back(first,
+                                 first + static_cast<std::ptrdiff_t>(agent.teams[t].edges.size()));
   }
   return usage;
 }
 
 // The reachable graph with edge widths by win count.
-std::string graph_svg(const tpg::Agent& agent, const ReportOptions& o, const explain::UsageStats& stats) {
+std::string graph_svg(const tpg::Agent& agent, const ReportOptions& o,
+                      const explain::UsageStats& stats) {
   render::GraphPictureOptions options;
   options.subgraph = render::GraphSubgraph::kReachable;
   options.root = o.root;
@@ -104,9 +107,8 @@ ReportFiles build_report(const tpg::Agent& agent, const forest::ForestConfig& co
 
   auto [png, view] = trajectory_png(trace);
   std::string svg = graph_svg(agent, o, stats);
-  const ReportParts parts{agent, o.agent_origin, trace,      stats,
-                          fragile, explanations, kImageFile, view,
-                          svg_element(svg)};
+  const ReportParts parts{agent,        o.agent_origin, trace, stats,           fragile,
+                          explanations, kImageFile,     view,  svg_element(svg)};
   ReportFiles out;
   out.steps = trace.steps.size();
   out.explained_steps = explanations.size();

@@ -28,12 +28,14 @@ ojson summary_json(const ReportParts& p) {
   j["root_vertex"] = explain::vertex_name(t.root_vertex);
   j["outcome"] = forest::outcome_name(t.outcome);
   j["steps"] = t.steps.size();
-  j["final"] = ojson{{"time", exact(t.final_time)}, {"x", exact(t.final_x)}, {"y", exact(t.final_y)}};
+  j["final"] =
+      ojson{{"time", exact(t.final_time)}, {"x", exact(t.final_x)}, {"y", exact(t.final_y)}};
   j["goal_y"] = exact(t.config.goal_y());
   j["goal_reached"] = t.outcome == forest::Outcome::Goal;
   j["tpg_score"] = exact(t.tpg_score);
   j["ppo_return"] = exact(t.ppo_return);
-  j["agent_size"] = ojson{{"teams", p.agent.teams.size()}, {"programs", p.agent.programs.size()},
+  j["agent_size"] = ojson{{"teams", p.agent.teams.size()},
+                          {"programs", p.agent.programs.size()},
                           {"action_vertices", p.agent.actions.size()},
                           {"roots", p.agent.roots.size()}};
   return j;
@@ -46,15 +48,16 @@ ojson step_json(const explain::EpisodeTrace& t, std::size_t k) {
   for (const explain::TeamVisit& v : t.path(k)) {
     ojson edges = ojson::array();
     for (const explain::EdgeBid& b : t.edges(v))
-      edges.push_back(ojson::array({b.program, exact(b.raw_bid), exact(b.ranked_bid),
-                                    explain::vertex_name(b.destination)}));
+      edges.push_back(ojson::array(
+          {b.program, exact(b.raw_bid), exact(b.ranked_bid), explain::vertex_name(b.destination)}));
     path.push_back(ojson::array({v.team, v.winner, exact(v.margin), std::move(edges)}));
   }
   ojson distances = ojson::array();
   for (double d : t.distance(k)) distances.push_back(drawn(d));
   ojson reads = ojson::array();
   const auto observation = t.observation(k);
-  for (std::uint16_t beam : t.read_beams(k)) reads.push_back(ojson::array({beam, exact(observation[beam])}));
+  for (std::uint16_t beam : t.read_beams(k))
+    reads.push_back(ojson::array({beam, exact(observation[beam])}));
   return ojson::array({drawn(s.x), drawn(s.y), s.action_id, s.action_vertex, std::move(path),
                        std::move(distances), std::move(reads), exact(s.tpg_score), drawn(s.time)});
 }
@@ -84,13 +87,16 @@ ojson explanation_json(const explain::StepExplanation& e) {
 ojson distribution_json(const explain::Distribution& d) {
   ojson quantiles = ojson::array();
   for (double q : d.quantiles) quantiles.push_back(exact(q));
-  return ojson{{"count", d.count}, {"zero", d.zero_count}, {"infinite", d.infinite_count},
+  return ojson{{"count", d.count},
+               {"zero", d.zero_count},
+               {"infinite", d.infinite_count},
                {"quantiles", std::move(quantiles)}};
 }
 
 ojson stats_json(const explain::UsageStats& s) {
   ojson outcomes = ojson::object();
-  for (forest::Outcome o : {forest::Outcome::Collision, forest::Outcome::Goal, forest::Outcome::Truncated})
+  for (forest::Outcome o :
+       {forest::Outcome::Collision, forest::Outcome::Goal, forest::Outcome::Truncated})
     outcomes[forest::outcome_name(o)] = s.outcomes[static_cast<std::size_t>(o)];
   std::uint64_t reachable = 0;
   for (char r : s.structure.reachable) reachable += r ? 1 : 0;
@@ -122,21 +128,26 @@ ojson report_data(const ReportParts& p) {
   j["summary"] = summary_json(p);
   j["lidar"] = ojson{{"beams", t.observation_size}, {"range", exact(t.config.lidar_range)}};
   const render::Viewport& v = p.image_view;
-  j["image"] = ojson{{"file", p.image_file}, {"width", v.width}, {"height", v.height},
+  j["image"] = ojson{{"file", p.image_file},
+                     {"width", v.width},
+                     {"height", v.height},
                      {"min", ojson::array({exact(v.min.x), exact(v.min.y)})},
                      {"max", ojson::array({exact(v.max.x), exact(v.max.y)})}};
   ojson actions = ojson::array();  // per action vertex: [action id, label]
   for (std::uint32_t a = 0; a < p.agent.actions.size(); ++a)
-    actions.push_back(ojson::array({p.agent.actions[a].id, explain::action_vertex_label(p.agent, t.config, a)}));
+    actions.push_back(
+        ojson::array({p.agent.actions[a].id, explain::action_vertex_label(p.agent, t.config, a)}));
   j["actions"] = std::move(actions);
   ojson steps = ojson::array();
   for (std::size_t k = 0; k < t.steps.size(); ++k) steps.push_back(step_json(t, k));
   j["steps"] = std::move(steps);
   ojson fragile = ojson::array();  // [step, margin, team]
-  for (const explain::FragileStep& f : p.fragile) fragile.push_back(ojson::array({f.step, exact(f.margin), f.team}));
+  for (const explain::FragileStep& f : p.fragile)
+    fragile.push_back(ojson::array({f.step, exact(f.margin), f.team}));
   j["fragile"] = std::move(fragile);
   ojson explanations = ojson::array();
-  for (const explain::StepExplanation& e : p.explanations) explanations.push_back(explanation_json(e));
+  for (const explain::StepExplanation& e : p.explanations)
+    explanations.push_back(explanation_json(e));
   j["attribution"] = ojson{{"quantity", explain::kAttributedQuantity},
                            {"unread", explain::kUnreadBeamsStatement},
                            {"baseline", exact(explain::kBeamBaseline)},

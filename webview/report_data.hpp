@@ -22,14 +22,14 @@ inline constexpr int kReportDataVersion = 1;
 // Everything a report is made of, computed beforehand (report.hpp does it).
 struct ReportParts {
   const tpg::Agent& agent;
-  std::string agent_origin;                 // how the agent was named on the command line
+  std::string agent_origin;  // how the agent was named on the command line
   const explain::EpisodeTrace& trace;
   const explain::UsageStats& stats;
   const std::vector<explain::FragileStep>& fragile;
   const std::vector<explain::StepExplanation>& explanations;  // ascending steps, with the agent
-  std::string image_file;                   // the trajectory picture, relative to index.html
-  render::Viewport image_view;              // its world-to-pixel mapping
-  std::string graph_svg;                    // the graph picture (Graphviz SVG)
+  std::string image_file;       // the trajectory picture, relative to index.html
+  render::Viewport image_view;  // its world-to-pixel mapping
+  std::string graph_svg;        // the graph picture (Graphviz SVG)
 };
 
 nlohmann::ordered_json report_data(const ReportParts& parts);

@@ -41,7 +41,8 @@ ActionVelocity action_velocity(const ForestConfig& c, int action) {
   static constexpr double kAxisX[] = {0, -1, 0, 1}, kAxisY[] = {1, 0, -1, 0};
   const int axis = axis_of(c, a.direction);
   if (axis >= 0) return {kAxisX[axis] * speed, kAxisY[axis] * speed};
-  const double heading = std::numbers::pi / 2 + 2 * std::numbers::pi * a.direction / c.nb_directions;
+  const double heading =
+      std::numbers::pi / 2 + 2 * std::numbers::pi * a.direction / c.nb_directions;
   return {std::cos(heading) * speed, std::sin(heading) * speed};
 }
 

@@ -59,13 +59,14 @@ ForestConfig forest_config_from_json(const nlohmann::json& json, const std::stri
     f.fail("x_lim", "the start x = 0 must lie strictly inside [min, max]");
   }
   if (!(c.y_lim.min < 0)) f.fail("y_lim.min", "must be below the start y = 0");
-  if (!(c.goal_y() > 0)) f.fail("y_lim.max", "the goal line y_lim.max - 2 must be above the start y = 0");
+  if (!(c.goal_y() > 0))
+    f.fail("y_lim.max", "the goal line y_lim.max - 2 must be above the start y = 0");
   if (!(c.y_static_limit > c.y_lim.min && c.y_static_limit <= c.y_lim.max)) {
     f.fail("y_static_limit", "must lie in (y_lim.min, y_lim.max]");
   }
   if (c.nb_actions % c.nb_directions != 0) {
-    f.fail("nb_actions", "must be a multiple of nb_directions (" +
-                             std::to_string(c.nb_directions) + ")");
+    f.fail("nb_actions",
+           "must be a multiple of nb_directions (" + std::to_string(c.nb_directions) + ")");
   }
   // One reflection per step must bring a moving tree back inside (see move_trees).
   if (c.max_tree_speed * c.sim_step > c.x_lim.max - c.x_lim.min) {

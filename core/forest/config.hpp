@@ -15,21 +15,21 @@ struct Interval {
 
 struct ForestConfig {
   int version = 1;
-  double sim_step = 0.1;                 // s
+  double sim_step = 0.1;                   // s
   Interval x_lim{-10, 10}, y_lim{-2, 24};  // m; the area the UAV centre must stay in
-  double y_static_limit = 24;            // == y_lim.max -> static forest; < y_lim.max -> dynamic rows above
-  int n_trees = 50;                      // static placement slots
-  Interval tree_radius_lim{0.2, 0.75};   // m, radius drawn in [min, max)
+  double y_static_limit = 24;  // == y_lim.max -> static forest; < y_lim.max -> dynamic rows above
+  int n_trees = 50;            // static placement slots
+  Interval tree_radius_lim{0.2, 0.75};  // m, radius drawn in [min, max)
   int n_lidar_beams = 72;
-  double lidar_range = 3;                // m
-  double min_tree_spare_distance = 0.75; // m between two trees' surfaces
-  int max_spawn_attempts = 50;           // tries per slot before it stays empty
-  double max_speed = 1;                  // m/s, UAV
-  double max_acceleration = 0.6;         // m/s^2, UAV, per axis
+  double lidar_range = 3;                        // m
+  double min_tree_spare_distance = 0.75;         // m between two trees' surfaces
+  int max_spawn_attempts = 50;                   // tries per slot before it stays empty
+  double max_speed = 1;                          // m/s, UAV
+  double max_acceleration = 0.6;                 // m/s^2, UAV, per axis
   double drone_width = 0.2, drone_height = 0.4;  // m, body along x and y
   int nb_actions = 40, nb_directions = 4;
-  double max_tree_speed = 1;             // m/s, moving trees' speed bound (our own field)
-  int max_steps = 1200;                  // truncation (our own field)
+  double max_tree_speed = 1;  // m/s, moving trees' speed bound (our own field)
+  int max_steps = 1200;       // truncation (our own field)
 
   double goal_y() const { return y_lim.max - 2; }
   bool is_dynamic() const { return y_static_limit < y_lim.max; }

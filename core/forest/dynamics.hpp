@@ -12,7 +12,8 @@ struct UavState {
 
 // One axis: a = (v_cmd - v) / dt clamped to +-a_max; v += a dt; v clamped to +-v_max (the
 // current velocity, not the command: fix 2); p += v dt.
-inline void advance_axis(double v_cmd, double& v, double& p, double dt, double a_max, double v_max) {
+inline void advance_axis(double v_cmd, double& v, double& p, double dt, double a_max,
+                         double v_max) {
   const double a = std::clamp((v_cmd - v) / dt, -a_max, a_max);
   v = std::clamp(v + a * dt, -v_max, v_max);
   p += v * dt;

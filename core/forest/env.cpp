@@ -26,10 +26,14 @@ std::size_t max_forest_size(const ForestConfig& c) {
 
 const char* outcome_name(Outcome outcome) {
   switch (outcome) {
-    case Outcome::Running: return "running";
-    case Outcome::Collision: return "collision";
-    case Outcome::Goal: return "goal";
-    case Outcome::Truncated: return "truncation";
+    case Outcome::Running:
+      return "running";
+    case Outcome::Collision:
+      return "collision";
+    case Outcome::Goal:
+      return "goal";
+    case Outcome::Truncated:
+      return "truncation";
   }
   return "unknown";
 }
@@ -94,9 +98,12 @@ Outcome ForestEnv::step(int action) {
 
 double ForestEnv::tpg_score() const {
   switch (outcome_) {
-    case Outcome::Collision: return kCollisionReward;
-    case Outcome::Goal: return kGoalReward;
-    default: return uav_.y - config_.goal_y();
+    case Outcome::Collision:
+      return kCollisionReward;
+    case Outcome::Goal:
+      return kGoalReward;
+    default:
+      return uav_.y - config_.goal_y();
   }
 }
 

@@ -33,7 +33,7 @@ class ForestEnv {
   // action outside [0, nb_actions).
   Outcome step(int action);
 
-  const double* observation() const { return observation_.data(); }  // distance / range, [0, 1]
+  const double* observation() const { return observation_.data(); }    // distance / range, [0, 1]
   const double* lidar_distances() const { return distances_.data(); }  // metres
   double x() const { return uav_.x; }
   double y() const { return uav_.y; }
@@ -61,7 +61,7 @@ class ForestEnv {
   Lidar lidar_;
   std::vector<ActionVelocity> commands_;  // action_velocity of every action, computed once
   std::vector<Tree> trees_;
-  std::size_t first_moving_ = 0;          // trees_[first_moving_, end) move
+  std::size_t first_moving_ = 0;  // trees_[first_moving_, end) move
   std::vector<double> distances_, observation_;
   UavState uav_;
   std::uint64_t seed_ = 0;

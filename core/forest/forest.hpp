@@ -29,9 +29,8 @@ void generate_forest_into(const ForestConfig& config, std::uint64_t seed, std::v
 inline std::span<const Tree> trees_in_band(std::span<const Tree> sorted, double y_lo, double y_hi) {
   const auto below = [](const Tree& t, double y) { return t.y < y; };
   const auto first = std::lower_bound(sorted.begin(), sorted.end(), y_lo, below);
-  const auto last = std::lower_bound(first, sorted.end(), y_hi, [](const Tree& t, double y) {
-    return t.y <= y;
-  });
+  const auto last =
+      std::lower_bound(first, sorted.end(), y_hi, [](const Tree& t, double y) { return t.y <= y; });
   return {first, last};
 }
 

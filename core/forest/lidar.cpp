@@ -22,7 +22,8 @@ Lidar::Lidar(const ForestConfig& config)
       beams_per_radian_(config.n_lidar_beams / (2 * std::numbers::pi)) {
   const int n = config.n_lidar_beams;
   for (int i = 0; i < n; ++i) {
-    // Quarter turns exactly on the axes, so the forward beam sees a tree ahead at its exact distance.
+    // Quarter turns exactly on the axes, so the forward beam sees a tree ahead at its exact
+    // distance.
     if (4 * i % n == 0) {
       static constexpr double kAxisX[] = {1, 0, -1, 0}, kAxisY[] = {0, 1, 0, -1};
       dir_x_[i] = kAxisX[4 * i / n];

@@ -30,7 +30,7 @@ class Lidar {
 
   std::vector<double> dir_x_, dir_y_;
   double range_;
-  double reach_;           // a tree centre farther than this (in y) cannot be seen
+  double reach_;  // a tree centre farther than this (in y) cannot be seen
   double beams_per_radian_;
 };
 

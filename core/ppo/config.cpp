@@ -25,7 +25,8 @@ std::vector<int> read_layers(const nlohmann::json& arch, const char* key, std::v
 }
 
 template <class E>
-E read_choice(JsonFields& f, const char* key, E current, std::initializer_list<std::pair<const char*, E>> names) {
+E read_choice(JsonFields& f, const char* key, E current,
+              std::initializer_list<std::pair<const char*, E>> names) {
   std::string text;
   for (const auto& [name, value] : names)
     if (value == current) text = name;
@@ -50,7 +51,8 @@ PpoConfig ppo_config_from_json(const nlohmann::json& json, const std::string& or
   if (!json.is_object()) throw ConfigError(origin + ": top level: expected a JSON object");
   nlohmann::json rest = json;
   if (const auto it = json.find("net_arch"); it != json.end()) {
-    if (!it->is_object()) throw ConfigError(origin + ": field 'net_arch': expected a JSON object, got " + it->dump());
+    if (!it->is_object())
+      throw ConfigError(origin + ": field 'net_arch': expected a JSON object, got " + it->dump());
     for (auto k = it->begin(); k != it->end(); ++k)
       if (k.key() != "pi" && k.key() != "vf")
         throw ConfigError(origin + ": field 'net_arch." + k.key() + "': unknown key");
@@ -77,17 +79,20 @@ PpoConfig ppo_config_from_json(const nlohmann::json& json, const std::string& or
   f.read("adam_eps", c.adam_eps, 1e-300, 1);
   c.activation = read_choice(f, "activation", c.activation,
                              {{"relu", Activation::Relu}, {"tanh", Activation::Tanh}});
-  c.observation = read_choice(f, "observation", c.observation,
-                              {{"normalised", ObservationScale::Normalised}, {"metres", ObservationScale::Metres}});
+  c.observation = read_choice(
+      f, "observation", c.observation,
+      {{"normalised", ObservationScale::Normalised}, {"metres", ObservationScale::Metres}});
   f.read("eval_episodes", c.eval_episodes, 1, 100000);
   f.read("eval_every", c.eval_every, 0, 1 << 20);
   f.reject_unknown();
   if (static_cast<long long>(c.n_steps) * c.n_envs > (1 << 24))
     throw ConfigError(origin + ": field 'n_steps': n_steps * n_envs = " +
-                      std::to_string(static_cast<long long>(c.n_steps) * c.n_envs) + " exceeds 16777216 samples");
+                      std::to_string(static_cast<long long>(c.n_steps) * c.n_envs) +
+                      " exceeds 16777216 samples");
   if (c.batch_size > c.rollout_size())
-    throw ConfigError(origin + ": field 'batch_size': " + std::to_string(c.batch_size) +
-                      " exceeds the rollout of n_steps * n_envs = " + std::to_string(c.rollout_size()));
+    throw ConfigError(
+        origin + ": field 'batch_size': " + std::to_string(c.batch_size) +
+        " exceeds the rollout of n_steps * n_envs = " + std::to_string(c.rollout_size()));
   return c;
 }
 

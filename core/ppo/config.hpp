@@ -24,7 +24,7 @@ struct PpoConfig {
   double clip_range = 0.2;
   bool normalize_advantage = true;
   double ent_coef = 0.0, vf_coef = 0.5;
-  double max_grad_norm = 0.5;   // global L2 norm over both networks
+  double max_grad_norm = 0.5;  // global L2 norm over both networks
   double adam_beta1 = 0.9, adam_beta2 = 0.999, adam_eps = 1e-5;
   std::vector<int> pi_layers{64, 64}, vf_layers{64, 64};  // hidden widths (SB3 net_arch)
   Activation activation = Activation::Relu;               // the study's; SB3's default is tanh

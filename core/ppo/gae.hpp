@@ -16,6 +16,7 @@ struct GaeInput {
 };
 
 // Writes advantages and returns (n_envs * n_steps each, same layout).
-void compute_gae(const GaeInput& in, double gamma, double lambda, double* advantages, double* returns);
+void compute_gae(const GaeInput& in, double gamma, double lambda, double* advantages,
+                 double* returns);
 
 }  // namespace tpgx::ppo

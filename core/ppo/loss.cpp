@@ -16,8 +16,9 @@ void log_softmax(const T* z, int k, T* out) {
 }
 
 template <class T>
-PolicyLossStats policy_loss(const T* logits, int k, int n, const int* actions, const T* old_log_prob,
-                            const T* advantages, double clip_range, double ent_coef, T* grad) {
+PolicyLossStats policy_loss(const T* logits, int k, int n, const int* actions,
+                            const T* old_log_prob, const T* advantages, double clip_range,
+                            double ent_coef, T* grad) {
   PolicyLossStats s;
   const T lo = static_cast<T>(1 - clip_range), hi = static_cast<T>(1 + clip_range);
   const T inv_n = T(1) / static_cast<T>(n);
@@ -84,11 +85,11 @@ void normalise_advantages(T* a, int n) {
   for (int i = 0; i < n; ++i) a[i] = static_cast<T>((a[i] - mean) * scale);
 }
 
-#define TPGX_PPO_LOSS(T)                                                                             \
-  template void log_softmax<T>(const T*, int, T*);                                                   \
-  template PolicyLossStats policy_loss<T>(const T*, int, int, const int*, const T*, const T*, double, \
-                                          double, T*);                                               \
-  template double value_loss<T>(const T*, const T*, int, double, T*);                               \
+#define TPGX_PPO_LOSS(T)                                                                      \
+  template void log_softmax<T>(const T*, int, T*);                                            \
+  template PolicyLossStats policy_loss<T>(const T*, int, int, const int*, const T*, const T*, \
+                                          double, double, T*);                                \
+  template double value_loss<T>(const T*, const T*, int, double, T*);                         \
   template void normalise_advantages<T>(T*, int);
 TPGX_PPO_LOSS(float)
 TPGX_PPO_LOSS(double)

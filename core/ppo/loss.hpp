@@ -17,8 +17,9 @@ struct PolicyLossStats {
 // logits: n_actions x n, column-major; advantages as they enter the loss (normalised or not).
 // Writes dloss/dlogits to grad_logits (n_actions x n). ent_coef 0 skips the entropy gradient.
 template <class T>
-PolicyLossStats policy_loss(const T* logits, int n_actions, int n, const int* actions, const T* old_log_prob,
-                            const T* advantages, double clip_range, double ent_coef, T* grad_logits);
+PolicyLossStats policy_loss(const T* logits, int n_actions, int n, const int* actions,
+                            const T* old_log_prob, const T* advantages, double clip_range,
+                            double ent_coef, T* grad_logits);
 
 // Returns mean((returns - values)^2) (SB3's F.mse_loss, no 1/2); writes the gradient of
 // vf_coef * that to grad_values.

@@ -44,10 +44,12 @@ struct Mlp<T>::Workspace {
 template <class T>
 Mlp<T>::Mlp(std::vector<int> sizes, Activation activation)
     : sizes_(std::move(sizes)), activation_(activation), work_(std::make_unique<Workspace>()) {
-  if (sizes_.size() < 2) throw std::invalid_argument("an MLP needs at least an input and an output size");
+  if (sizes_.size() < 2)
+    throw std::invalid_argument("an MLP needs at least an input and an output size");
   std::size_t at = 0;
   for (std::size_t l = 0; l + 1 < sizes_.size(); ++l) {
-    if (sizes_[l] < 1 || sizes_[l + 1] < 1) throw std::invalid_argument("MLP layer sizes must be positive");
+    if (sizes_[l] < 1 || sizes_[l + 1] < 1)
+      throw std::invalid_argument("MLP layer sizes must be positive");
     offsets_.push_back(at);
     at += static_cast<std::size_t>(sizes_[l]) * sizes_[l + 1] + sizes_[l + 1];
   }
@@ -58,7 +60,10 @@ template <class T>
 Mlp<T>::~Mlp() = default;
 template <class T>
 Mlp<T>::Mlp(const Mlp& o)
-    : sizes_(o.sizes_), activation_(o.activation_), offsets_(o.offsets_), params_(o.params_),
+    : sizes_(o.sizes_),
+      activation_(o.activation_),
+      offsets_(o.offsets_),
+      params_(o.params_),
       work_(std::make_unique<Workspace>()) {}
 template <class T>
 Mlp<T>& Mlp<T>::operator=(const Mlp& o) {
@@ -85,7 +90,8 @@ std::size_t Mlp<T>::bias_offset(int layer) const {
 template <class T>
 std::size_t Mlp<T>::multiply_adds() const {
   std::size_t m = 0;
-  for (std::size_t l = 0; l + 1 < sizes_.size(); ++l) m += static_cast<std::size_t>(sizes_[l]) * sizes_[l + 1];
+  for (std::size_t l = 0; l + 1 < sizes_.size(); ++l)
+    m += static_cast<std::size_t>(sizes_[l]) * sizes_[l + 1];
   return m;
 }
 
@@ -101,12 +107,16 @@ const T* Mlp<T>::forward(const T* input, int n) {
     const Eigen::Map<const Mat<T>> W(params_.data() + weight_offset(l), out, in);
     const Eigen::Map<const Vec<T>> b(params_.data() + bias_offset(l), out);
     auto z = w.act[l].leftCols(n);
-    if (l == 0) z.noalias() = W * Eigen::Map<const Mat<T>>(input, in, n);
-    else z.noalias() = W * w.act[l - 1].leftCols(n);
+    if (l == 0)
+      z.noalias() = W * Eigen::Map<const Mat<T>>(input, in, n);
+    else
+      z.noalias() = W * w.act[l - 1].leftCols(n);
     z.colwise() += b;
     if (l == last) break;
-    if (activation_ == Activation::Relu) z = z.cwiseMax(T(0));
-    else z = z.array().tanh().matrix();
+    if (activation_ == Activation::Relu)
+      z = z.cwiseMax(T(0));
+    else
+      z = z.array().tanh().matrix();
   }
   return w.act[last].data();
 }
@@ -117,18 +127,23 @@ void Mlp<T>::backward(const T* grad_output, T* grad) {
   const int n = w.n;
   for (int l = layers() - 1; l >= 0; --l) {
     const int in = sizes_[l], out = sizes_[l + 1];
-    const Eigen::Map<const Mat<T>> d_out(l == layers() - 1 ? grad_output : w.delta[l].data(), out, n);
+    const Eigen::Map<const Mat<T>> d_out(l == layers() - 1 ? grad_output : w.delta[l].data(), out,
+                                         n);
     Eigen::Map<Mat<T>> dW(grad + weight_offset(l), out, in);
-    if (l == 0) dW.noalias() = d_out * Eigen::Map<const Mat<T>>(w.input, in, n).transpose();
-    else dW.noalias() = d_out * w.act[l - 1].leftCols(n).transpose();
+    if (l == 0)
+      dW.noalias() = d_out * Eigen::Map<const Mat<T>>(w.input, in, n).transpose();
+    else
+      dW.noalias() = d_out * w.act[l - 1].leftCols(n).transpose();
     Eigen::Map<Vec<T>>(grad + bias_offset(l), out) = d_out.rowwise().sum();
     if (l == 0) break;
     const Eigen::Map<const Mat<T>> W(params_.data() + weight_offset(l), out, in);
     auto d_in = w.delta[l - 1].leftCols(n);
     const auto h = w.act[l - 1].leftCols(n);
     d_in.noalias() = W.transpose() * d_out;
-    if (activation_ == Activation::Relu) d_in = (h.array() > T(0)).select(d_in, T(0));
-    else d_in.array() *= T(1) - h.array().square();
+    if (activation_ == Activation::Relu)
+      d_in = (h.array() > T(0)).select(d_in, T(0));
+    else
+      d_in.array() *= T(1) - h.array().square();
   }
 }
 
@@ -150,7 +165,8 @@ void orthogonal_init(Mlp<T>& net, const std::vector<double>& gains, Rng& rng) {
     // Signs of R's diagonal make the distribution uniform (Haar), as torch does.
     for (int j = 0; j < wide; ++j)
       if (qr.matrixQR()(j, j) < 0) q.col(j) = -q.col(j);
-    const Mat<double> weights = (out >= in ? q : Mat<double>(q.transpose())) * gains[static_cast<std::size_t>(l)];
+    const Mat<double> weights =
+        (out >= in ? q : Mat<double>(q.transpose())) * gains[static_cast<std::size_t>(l)];
     Eigen::Map<Mat<T>>(p + net.weight_offset(l), out, in) = weights.template cast<T>();
     Eigen::Map<Vec<T>>(p + net.bias_offset(l), out).setZero();
   }

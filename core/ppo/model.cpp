@@ -32,7 +32,8 @@ double short_decimal(float x) {
   return std::strtod(buf, nullptr);
 }
 
-[[noreturn]] void fail(const std::string& origin, const std::string& field, const std::string& reason) {
+[[noreturn]] void fail(const std::string& origin, const std::string& field,
+                       const std::string& reason) {
   throw ConfigError(origin + ": field '" + field + "': " + reason);
 }
 
@@ -54,7 +55,9 @@ float read_float(const nlohmann::json& v, const std::string& origin, const std::
 }  // namespace
 
 PpoModel::PpoModel(const PpoConfig& c, const forest::ForestConfig& e, std::uint64_t s)
-    : config(c), env(e), seed(s),
+    : config(c),
+      env(e),
+      seed(s),
       policy(network_sizes(e.n_lidar_beams, c.pi_layers, e.nb_actions), c.activation),
       value(network_sizes(e.n_lidar_beams, c.vf_layers, 1), c.activation) {
   Rng rng(hash_seq({s, 0x1417u}));
@@ -74,26 +77,35 @@ nlohmann::ordered_json mlp_to_json(const Mlp<float>& net) {
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     for (int r = 0; r < out; ++r) {
       nlohmann::ordered_json row = nlohmann::ordered_json::array();
-      for (int c = 0; c < in; ++c) row.push_back(short_decimal(p[net.weight_offset(l) + static_cast<std::size_t>(c) * out + r]));
+      for (int c = 0; c < in; ++c)
+        row.push_back(
+            short_decimal(p[net.weight_offset(l) + static_cast<std::size_t>(c) * out + r]));
       rows.push_back(std::move(row));
     }
     nlohmann::ordered_json bias = nlohmann::ordered_json::array();
     for (int r = 0; r < out; ++r) bias.push_back(short_decimal(p[net.bias_offset(l) + r]));
     layers.push_back({{"weights", std::move(rows)}, {"bias", std::move(bias)}});
   }
-  return {{"sizes", net.sizes()}, {"activation", activation_name(net.activation())}, {"layers", std::move(layers)}};
+  return {{"sizes", net.sizes()},
+          {"activation", activation_name(net.activation())},
+          {"layers", std::move(layers)}};
 }
 
-void mlp_from_json(const nlohmann::json& j, const std::string& origin, const std::string& field, Mlp<float>& net) {
+void mlp_from_json(const nlohmann::json& j, const std::string& origin, const std::string& field,
+                   Mlp<float>& net) {
   const nlohmann::json& sizes = member(j, "sizes", origin, field);
   if (!sizes.is_array() || sizes != nlohmann::json(net.sizes()))
-    fail(origin, field + ".sizes", "expected " + nlohmann::json(net.sizes()).dump() + " (from the config), got " + sizes.dump());
+    fail(origin, field + ".sizes",
+         "expected " + nlohmann::json(net.sizes()).dump() + " (from the config), got " +
+             sizes.dump());
   const nlohmann::json& act = member(j, "activation", origin, field);
   if (act != activation_name(net.activation()))
-    fail(origin, field + ".activation", "expected \"" + std::string(activation_name(net.activation())) + "\", got " + act.dump());
+    fail(origin, field + ".activation",
+         "expected \"" + std::string(activation_name(net.activation())) + "\", got " + act.dump());
   const nlohmann::json& layers = member(j, "layers", origin, field);
   if (!layers.is_array() || static_cast<int>(layers.size()) != net.layers())
-    fail(origin, field + ".layers", "expected an array of " + std::to_string(net.layers()) + " layers");
+    fail(origin, field + ".layers",
+         "expected an array of " + std::to_string(net.layers()) + " layers");
   float* p = net.parameters();
   for (int l = 0; l < net.layers(); ++l) {
     const int in = net.sizes()[l], out = net.sizes()[l + 1];
@@ -106,12 +118,14 @@ void mlp_from_json(const nlohmann::json& j, const std::string& origin, const std
       if (!rows[r].is_array() || static_cast<int>(rows[r].size()) != in)
         fail(origin, rf, "expected " + std::to_string(in) + " numbers");
       for (int c = 0; c < in; ++c)
-        p[net.weight_offset(l) + static_cast<std::size_t>(c) * out + r] = read_float(rows[r][c], origin, rf);
+        p[net.weight_offset(l) + static_cast<std::size_t>(c) * out + r] =
+            read_float(rows[r][c], origin, rf);
     }
     const nlohmann::json& bias = member(layers[l], "bias", origin, lf);
     if (!bias.is_array() || static_cast<int>(bias.size()) != out)
       fail(origin, lf + ".bias", "expected " + std::to_string(out) + " numbers");
-    for (int r = 0; r < out; ++r) p[net.bias_offset(l) + r] = read_float(bias[r], origin, lf + ".bias");
+    for (int r = 0; r < out; ++r)
+      p[net.bias_offset(l) + r] = read_float(bias[r], origin, lf + ".bias");
   }
 }
 
@@ -120,11 +134,12 @@ nlohmann::ordered_json model_to_json(const PpoModel& m) {
   j["format"] = kModelFormat;
   j["version"] = kModelVersion;
   j["config"] = nlohmann::ordered_json::parse(ppo_config_to_json(m.config).dump());
-  j["provenance"] = {{"env", nlohmann::ordered_json::parse(forest::forest_config_to_json(m.env).dump())},
-                     {"seed", m.seed},
-                     {"steps_trained", m.steps_trained},
-                     {"updates", m.updates},
-                     {"precision", "float32"}};
+  j["provenance"] = {
+      {"env", nlohmann::ordered_json::parse(forest::forest_config_to_json(m.env).dump())},
+      {"seed", m.seed},
+      {"steps_trained", m.steps_trained},
+      {"updates", m.updates},
+      {"precision", "float32"}};
   j["network"] = {{"policy", mlp_to_json(m.policy)}, {"value", mlp_to_json(m.value)}};
   return j;
 }
@@ -132,21 +147,27 @@ nlohmann::ordered_json model_to_json(const PpoModel& m) {
 PpoModel model_from_json(const nlohmann::json& j, const std::string& origin) {
   if (!j.is_object()) throw ConfigError(origin + ": top level: expected a JSON object");
   const nlohmann::json& format = member(j, "format", origin, "");
-  if (format != kModelFormat) fail(origin, "format", std::string("expected \"") + kModelFormat + "\", got " + format.dump());
+  if (format != kModelFormat)
+    fail(origin, "format", std::string("expected \"") + kModelFormat + "\", got " + format.dump());
   const nlohmann::json& version = member(j, "version", origin, "");
   if (version != kModelVersion)
-    fail(origin, "version", "version " + version.dump() + " is not supported (this build reads " + std::to_string(kModelVersion) + ")");
+    fail(origin, "version",
+         "version " + version.dump() + " is not supported (this build reads " +
+             std::to_string(kModelVersion) + ")");
   for (auto it = j.begin(); it != j.end(); ++it)
-    if (it.key() != "format" && it.key() != "version" && it.key() != "config" && it.key() != "provenance" &&
-        it.key() != "network")
+    if (it.key() != "format" && it.key() != "version" && it.key() != "config" &&
+        it.key() != "provenance" && it.key() != "network")
       fail(origin, it.key(), "unknown key");
-  const PpoConfig config = ppo_config_from_json(member(j, "config", origin, ""), origin + " (config)");
+  const PpoConfig config =
+      ppo_config_from_json(member(j, "config", origin, ""), origin + " (config)");
   const nlohmann::json& prov = member(j, "provenance", origin, "");
-  const forest::ForestConfig env = forest::forest_config_from_json(member(prov, "env", origin, "provenance"),
-                                                                   origin + " (provenance.env)");
+  const forest::ForestConfig env = forest::forest_config_from_json(
+      member(prov, "env", origin, "provenance"), origin + " (provenance.env)");
   auto read_u64 = [&](const char* key) {
     const nlohmann::json& v = member(prov, key, origin, "provenance");
-    if (!v.is_number_unsigned()) fail(origin, std::string("provenance.") + key, "expected a non-negative integer, got " + v.dump());
+    if (!v.is_number_unsigned())
+      fail(origin, std::string("provenance.") + key,
+           "expected a non-negative integer, got " + v.dump());
     return v.get<std::uint64_t>();
   };
   PpoModel m(config, env, read_u64("seed"));
@@ -175,7 +196,8 @@ bool is_model_file(const std::filesystem::path& path) {
   const std::size_t key = head.find("\"format\"");
   if (key == std::string::npos) return false;
   std::size_t at = key + 8;
-  while (at < head.size() && (head[at] == ' ' || head[at] == '\n' || head[at] == '\r' || head[at] == '\t' || head[at] == ':'))
+  while (at < head.size() && (head[at] == ' ' || head[at] == '\n' || head[at] == '\r' ||
+                              head[at] == '\t' || head[at] == ':'))
     ++at;
   const std::string expected = std::string("\"") + kModelFormat + "\"";
   return head.compare(at, expected.size(), expected) == 0;

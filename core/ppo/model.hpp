@@ -19,8 +19,8 @@ inline constexpr int kModelVersion = 1;
 
 struct PpoModel {
   PpoConfig config;
-  forest::ForestConfig env;     // the training environment (provenance)
-  std::uint64_t seed = 0;       // run seed
+  forest::ForestConfig env;  // the training environment (provenance)
+  std::uint64_t seed = 0;    // run seed
   std::uint64_t steps_trained = 0;
   long updates = 0;
   Mlp<float> policy, value;
@@ -55,6 +55,7 @@ train::PolicyFactory greedy_policy(const PpoModel& model);
 // "bias": [...]}...]} (weights row-major: one row per output unit).
 nlohmann::ordered_json mlp_to_json(const Mlp<float>& net);
 // Fills `net` (whose sizes and activation must match); `field` names it in errors.
-void mlp_from_json(const nlohmann::json& json, const std::string& origin, const std::string& field, Mlp<float>& net);
+void mlp_from_json(const nlohmann::json& json, const std::string& origin, const std::string& field,
+                   Mlp<float>& net);
 
 }  // namespace tpgx::ppo

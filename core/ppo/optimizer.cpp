@@ -6,7 +6,8 @@
 namespace tpgx::ppo {
 
 template <class T>
-Adam<T>::Adam(std::size_t size, AdamSettings settings) : m(size, T(0)), v(size, T(0)), settings_(settings) {}
+Adam<T>::Adam(std::size_t size, AdamSettings settings)
+    : m(size, T(0)), v(size, T(0)), settings_(settings) {}
 
 template <class T>
 void Adam<T>::step(T* p, const T* g) {

@@ -30,7 +30,9 @@ constexpr std::size_t kRecentEpisodes = 100;
 constexpr std::uint64_t kActionStream = 0xAC7, kPermutationStream = 0x9E4;
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 // Two threads meeting once per minibatch: spin briefly (the partner is usually microseconds
 // away), then sleep on the atomic so a shared machine is not burnt.
@@ -48,7 +50,8 @@ class PairBarrier {
       if (phase_.load(std::memory_order_acquire) != phase) return;
       __builtin_ia32_pause();
     }
-    while (phase_.load(std::memory_order_acquire) == phase) phase_.wait(phase, std::memory_order_acquire);
+    while (phase_.load(std::memory_order_acquire) == phase)
+      phase_.wait(phase, std::memory_order_acquire);
   }
 
  private:
@@ -177,7 +180,10 @@ struct PpoTrainer::Impl {
   std::unique_ptr<Helper> helper;
 
   explicit Impl(const TrainerSetup& s)
-      : setup(s), c(s.config), obs_size(s.env.n_lidar_beams), nb_actions(s.env.nb_actions),
+      : setup(s),
+        c(s.config),
+        obs_size(s.env.n_lidar_beams),
+        nb_actions(s.env.nb_actions),
         model(s.config, s.env, s.seed),
         adam_policy(model.policy.parameter_count(), adam_settings(s.config)),
         adam_value(model.value.parameter_count(), adam_settings(s.config)) {
@@ -252,18 +258,21 @@ struct PpoTrainer::Impl {
     g.finished.clear();
     std::vector<Rng> rngs;
     for (int j = 0; j < g.count; ++j)
-      rngs.emplace_back(hash_seq({setup.seed, kActionStream, static_cast<std::uint64_t>(g.first + j),
-                                  static_cast<std::uint64_t>(model.updates)}));
+      rngs.emplace_back(
+          hash_seq({setup.seed, kActionStream, static_cast<std::uint64_t>(g.first + j),
+                    static_cast<std::uint64_t>(model.updates)}));
     const std::size_t in = static_cast<std::size_t>(obs_size);
     for (int t = 0; t < c.n_steps; ++t) {
-      for (int j = 0; j < g.count; ++j) network_input(g.envs[j].observation(), obs_size, obs_scale, g.input.data() + j * in);
+      for (int j = 0; j < g.count; ++j)
+        network_input(g.envs[j].observation(), obs_size, obs_scale, g.input.data() + j * in);
       const float* logits = g.policy.forward(g.input.data(), g.count);
       const float* v = g.value.forward(g.input.data(), g.count);
       std::copy_n(v, g.count, g.step_values.data());  // the value net runs again at truncations
       for (int j = 0; j < g.count; ++j) {
         const int e = g.first + j;
         const std::size_t i = static_cast<std::size_t>(e) * c.n_steps + t;
-        log_softmax(logits + static_cast<std::size_t>(j) * nb_actions, nb_actions, g.log_prob.data());
+        log_softmax(logits + static_cast<std::size_t>(j) * nb_actions, nb_actions,
+                    g.log_prob.data());
         const int a = sample(g.log_prob.data(), rngs[j]);
         std::copy_n(g.input.data() + j * in, in, obs.data() + i * in);
         actions[i] = a;
@@ -293,7 +302,8 @@ struct PpoTrainer::Impl {
         }
       }
     }
-    for (int j = 0; j < g.count; ++j) network_input(g.envs[j].observation(), obs_size, obs_scale, g.input.data() + j * in);
+    for (int j = 0; j < g.count; ++j)
+      network_input(g.envs[j].observation(), obs_size, obs_scale, g.input.data() + j * in);
     const float* v = g.value.forward(g.input.data(), g.count);
     for (int j = 0; j < g.count; ++j) last_values[static_cast<std::size_t>(g.first + j)] = v[j];
   }
@@ -320,8 +330,9 @@ struct PpoTrainer::Impl {
     }
     if (c.normalize_advantage) normalise_advantages(pi.advantages.data(), n);
     const float* logits = model.policy.forward(pi.x.data(), n);
-    const PolicyLossStats s = policy_loss(logits, nb_actions, n, pi.actions.data(), pi.old_log_prob.data(),
-                                          pi.advantages.data(), c.clip_range, c.ent_coef, pi.grad_logits.data());
+    const PolicyLossStats s =
+        policy_loss(logits, nb_actions, n, pi.actions.data(), pi.old_log_prob.data(),
+                    pi.advantages.data(), c.clip_range, c.ent_coef, pi.grad_logits.data());
     pi.stats.loss += s.loss;
     pi.stats.entropy += s.entropy;
     pi.stats.approx_kl += s.approx_kl;
@@ -365,8 +376,10 @@ struct PpoTrainer::Impl {
                                          : value_gradient(perm.data() + start, count);
           barrier.arrive_and_wait();
           const double total = norms[0] + norms[1];
-          if (policy) apply(model.policy, adam_policy, pi.grad, total);
-          else apply(model.value, adam_value, vf.grad, total);
+          if (policy)
+            apply(model.policy, adam_policy, pi.grad, total);
+          else
+            apply(model.value, adam_value, vf.grad, total);
         }
       return step;
     };
@@ -413,12 +426,15 @@ struct PpoTrainer::Impl {
   UpdateReport run_update() {
     UpdateReport r;
     const auto t0 = Clock::now();
-    if (groups.size() == 2) both([&] { collect(groups[0]); }, [&] { collect(groups[1]); });
-    else collect(groups[0]);
+    if (groups.size() == 2)
+      both([&] { collect(groups[0]); }, [&] { collect(groups[1]); });
+    else
+      collect(groups[0]);
     for (const Group& g : groups)
       for (const EpisodeRecord& e : g.finished) remember(e);
-    compute_gae({c.n_envs, c.n_steps, rewards.data(), values.data(), done.data(), last_values.data()}, c.gamma,
-                c.gae_lambda, advantages.data(), returns.data());
+    compute_gae(
+        {c.n_envs, c.n_steps, rewards.data(), values.data(), done.data(), last_values.data()},
+        c.gamma, c.gae_lambda, advantages.data(), returns.data());
     r.rollout_seconds = seconds_since(t0);
     const auto t1 = Clock::now();
     const long minibatches = train();
@@ -464,14 +480,19 @@ const PpoModel& PpoTrainer::model() const { return impl_->model; }
 namespace {
 
 nlohmann::json floats(const std::vector<float>& v) { return nlohmann::json(v); }
-nlohmann::json floats(const float* p, std::size_t n) { return nlohmann::json(std::vector<float>(p, p + n)); }
+nlohmann::json floats(const float* p, std::size_t n) {
+  return nlohmann::json(std::vector<float>(p, p + n));
+}
 
-void read_floats(const nlohmann::json& j, const char* key, float* out, std::size_t n, const std::string& origin) {
+void read_floats(const nlohmann::json& j, const char* key, float* out, std::size_t n,
+                 const std::string& origin) {
   const auto it = j.find(key);
   if (it == j.end() || !it->is_array() || it->size() != n)
-    throw ConfigError(origin + ": field '" + key + "': expected an array of " + std::to_string(n) + " numbers");
+    throw ConfigError(origin + ": field '" + key + "': expected an array of " + std::to_string(n) +
+                      " numbers");
   for (std::size_t i = 0; i < n; ++i) {
-    if (!(*it)[i].is_number()) throw ConfigError(origin + ": field '" + key + "': not a number at " + std::to_string(i));
+    if (!(*it)[i].is_number())
+      throw ConfigError(origin + ": field '" + key + "': not a number at " + std::to_string(i));
     out[i] = static_cast<float>((*it)[i].get<double>());
   }
 }
@@ -481,9 +502,11 @@ void read_floats(const nlohmann::json& j, const char* key, float* out, std::size
 void PpoTrainer::save_checkpoint(const std::filesystem::path& path) const {
   const Impl& m = *impl_;
   nlohmann::json envs = nlohmann::json::array();
-  for (const EnvState& s : m.env_states) envs.push_back({{"episodes", s.episodes}, {"actions", s.actions}});
+  for (const EnvState& s : m.env_states)
+    envs.push_back({{"episodes", s.episodes}, {"actions", s.actions}});
   nlohmann::json recent = nlohmann::json::array();
-  for (const EpisodeRecord& e : m.recent) recent.push_back({e.ret, e.length, static_cast<int>(e.outcome)});
+  for (const EpisodeRecord& e : m.recent)
+    recent.push_back({e.ret, e.length, static_cast<int>(e.outcome)});
   const nlohmann::json j = {
       {"format", kCheckpointFormat},
       {"version", kCheckpointVersion},
@@ -511,14 +534,15 @@ void PpoTrainer::load_checkpoint(const std::filesystem::path& path) {
   const nlohmann::json j = read_cbor_file(path, "PPO checkpoint");
   try {
     if (j.value("format", "") != kCheckpointFormat || j.value("version", 0) != kCheckpointVersion)
-      throw ConfigError(origin + ": not a version " + std::to_string(kCheckpointVersion) + " PPO checkpoint");
+      throw ConfigError(origin + ": not a version " + std::to_string(kCheckpointVersion) +
+                        " PPO checkpoint");
     if (ppo_config_from_json(j.at("config"), origin) != m.c)
       throw ConfigError(origin + ": the checkpoint was written with another PPO config");
     if (forest::forest_config_from_json(j.at("env"), origin) != m.setup.env)
       throw ConfigError(origin + ": the checkpoint was written with another environment");
     if (j.at("seed").get<std::uint64_t>() != m.setup.seed)
-      throw ConfigError(origin + ": the checkpoint was written with seed " + j.at("seed").dump() + ", not " +
-                        std::to_string(m.setup.seed));
+      throw ConfigError(origin + ": the checkpoint was written with seed " + j.at("seed").dump() +
+                        ", not " + std::to_string(m.setup.seed));
     read_floats(j, "policy", m.model.policy.parameters(), m.model.policy.parameter_count(), origin);
     read_floats(j, "value", m.model.value.parameters(), m.model.value.parameter_count(), origin);
     read_floats(j, "policy_m", m.adam_policy.m.data(), m.adam_policy.m.size(), origin);
@@ -531,7 +555,8 @@ void PpoTrainer::load_checkpoint(const std::filesystem::path& path) {
     m.episodes_total = j.at("episodes").get<long>();
     const nlohmann::json& envs = j.at("envs");
     if (!envs.is_array() || envs.size() != m.env_states.size())
-      throw ConfigError(origin + ": field 'envs': expected " + std::to_string(m.env_states.size()) + " environments");
+      throw ConfigError(origin + ": field 'envs': expected " + std::to_string(m.env_states.size()) +
+                        " environments");
     for (Group& g : m.groups)
       for (int k = 0; k < g.count; ++k) {
         const int e = g.first + k;
@@ -545,16 +570,20 @@ void PpoTrainer::load_checkpoint(const std::filesystem::path& path) {
         env.reset(training_episode_seed(m.setup.seed, e, s.episodes));
         for (int a : s.actions) {
           if (env.done() || a < 0 || a >= m.nb_actions)
-            throw ConfigError(origin + ": field 'envs[" + std::to_string(e) + "].actions': does not replay");
+            throw ConfigError(origin + ": field 'envs[" + std::to_string(e) +
+                              "].actions': does not replay");
           env.step(a);
           s.ret += env.last_ppo_reward();
           ++s.length;
         }
-        if (env.done()) throw ConfigError(origin + ": field 'envs[" + std::to_string(e) + "].actions': does not replay");
+        if (env.done())
+          throw ConfigError(origin + ": field 'envs[" + std::to_string(e) +
+                            "].actions': does not replay");
       }
     m.recent.clear();
     for (const auto& e : j.at("recent"))
-      m.recent.push_back({e.at(0).get<double>(), e.at(1).get<int>(), static_cast<forest::Outcome>(e.at(2).get<int>())});
+      m.recent.push_back({e.at(0).get<double>(), e.at(1).get<int>(),
+                          static_cast<forest::Outcome>(e.at(2).get<int>())});
   } catch (const nlohmann::json::exception& e) {
     throw ConfigError(origin + ": malformed PPO checkpoint: " + e.what());
   }

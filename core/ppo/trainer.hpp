@@ -23,9 +23,9 @@ struct TrainerSetup {
 };
 
 struct UpdateReport {
-  long update = 0;              // updates done so far (1 after the first)
-  std::uint64_t steps = 0;      // environment steps so far
-  long episodes = 0;            // episodes finished so far
+  long update = 0;          // updates done so far (1 after the first)
+  std::uint64_t steps = 0;  // environment steps so far
+  long episodes = 0;        // episodes finished so far
   // Over the last (up to) 100 finished episodes, as SB3's ep_rew_mean.
   int recent_episodes = 0;
   double mean_return = 0, mean_length = 0, goal_rate = 0, collision_rate = 0;

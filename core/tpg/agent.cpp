@@ -55,8 +55,8 @@ void validate_agent(const Agent& a) {
       if (line.instruction >= a.instruction_names.size())
         bad(at + ": instruction " + std::to_string(line.instruction) + " is not in the set");
       if (line.destination >= a.nb_registers)
-        bad(at + ": destination register " + std::to_string(line.destination) + " >= " +
-            std::to_string(a.nb_registers));
+        bad(at + ": destination register " + std::to_string(line.destination) +
+            " >= " + std::to_string(a.nb_registers));
       for (int k = 0; k < arity[line.instruction]; ++k) {
         const Operand& op = line.operands[k];
         if (op.source > kObservation)

@@ -22,8 +22,8 @@ struct Operand {
 };
 
 struct Line {
-  std::uint8_t instruction = 0;  // index into Agent::instruction_names
-  std::uint8_t destination = 0;  // register index (< nb_registers)
+  std::uint8_t instruction = 0;    // index into Agent::instruction_names
+  std::uint8_t destination = 0;    // register index (< nb_registers)
   Operand operands[kMaxOperands];  // unused slots (unary instructions) are kept, never read
   bool operator==(const Line&) const = default;
 };
@@ -56,8 +56,8 @@ struct Team {
 };
 
 struct ActionVertex {
-  int id = 0;          // the environment's action index
-  std::string label;   // e.g. "fwd 0.6 m/s"
+  int id = 0;         // the environment's action index
+  std::string label;  // e.g. "fwd 0.6 m/s"
   bool operator==(const ActionVertex&) const = default;
 };
 
@@ -70,7 +70,8 @@ struct Agent {
   std::vector<Program> programs;
   std::vector<Team> teams;
   std::vector<VertexRef> roots;  // decision entry points, in a stable order
-  nlohmann::json provenance = nlohmann::json::object();  // how it was made (see docs/agent-format.md)
+  nlohmann::json provenance =
+      nlohmann::json::object();  // how it was made (see docs/agent-format.md)
 
   // Structural equality (provenance excluded).
   bool same_graph(const Agent& other) const;

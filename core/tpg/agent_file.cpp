@@ -111,9 +111,9 @@ Agent agent_from_json(const json& doc, const std::string& origin) {
   if (version != kAgentFormatVersion)
     r.fail("version", "unsupported version " + std::to_string(version) + " (this tool reads " +
                           std::to_string(kAgentFormatVersion) + ")");
-  static const char* known[] = {"format", "version", "instruction_set", "nb_registers",
-                                "nb_constants", "observation_size", "actions", "programs",
-                                "teams", "roots", "provenance", "content_hash"};
+  static const char* known[] = {
+      "format",  "version",  "instruction_set", "nb_registers", "nb_constants", "observation_size",
+      "actions", "programs", "teams",           "roots",        "provenance",   "content_hash"};
   for (auto it = doc.begin(); it != doc.end(); ++it) {
     bool ok = false;
     for (const char* k : known) ok = ok || it.key() == k;
@@ -125,10 +125,12 @@ Agent agent_from_json(const json& doc, const std::string& origin) {
     if (!n.is_string()) r.fail("instruction_set", "expected instruction names");
     a.instruction_names.push_back(n.get<std::string>());
   }
-  a.nb_registers = static_cast<int>(r.integer(r.field(doc, "nb_registers", ""), "nb_registers", 1, 256));
-  a.nb_constants = static_cast<int>(r.integer(r.field(doc, "nb_constants", ""), "nb_constants", 0, 65535));
-  a.observation_size =
-      static_cast<int>(r.integer(r.field(doc, "observation_size", ""), "observation_size", 1, 65535));
+  a.nb_registers =
+      static_cast<int>(r.integer(r.field(doc, "nb_registers", ""), "nb_registers", 1, 256));
+  a.nb_constants =
+      static_cast<int>(r.integer(r.field(doc, "nb_constants", ""), "nb_constants", 0, 65535));
+  a.observation_size = static_cast<int>(
+      r.integer(r.field(doc, "observation_size", ""), "observation_size", 1, 65535));
 
   const json& actions = r.array(r.field(doc, "actions", ""), "actions");
   for (std::size_t i = 0; i < actions.size(); ++i) {
@@ -161,8 +163,8 @@ Agent agent_from_json(const json& doc, const std::string& origin) {
       line.instruction = static_cast<std::uint8_t>(r.integer(row[0], lp + "[0]", 0, 255));
       line.destination = static_cast<std::uint8_t>(r.integer(row[1], lp + "[1]", 0, 255));
       for (int k = 0; k < kMaxOperands; ++k) {
-        line.operands[k].source =
-            static_cast<std::uint8_t>(r.integer(row[2 + 2 * k], lp + "[" + std::to_string(2 + 2 * k) + "]", 0, 255));
+        line.operands[k].source = static_cast<std::uint8_t>(
+            r.integer(row[2 + 2 * k], lp + "[" + std::to_string(2 + 2 * k) + "]", 0, 255));
         line.operands[k].location = static_cast<std::uint16_t>(
             r.integer(row[3 + 2 * k], lp + "[" + std::to_string(3 + 2 * k) + "]", 0, max_loc));
       }
@@ -202,8 +204,8 @@ Agent agent_from_json(const json& doc, const std::string& origin) {
     const std::string expected = doc["content_hash"].get<std::string>();
     const std::string actual = agent_hash(a);
     if (expected != actual)
-      r.fail("content_hash", "does not match the content (" + actual +
-                                 "): the file was edited or damaged");
+      r.fail("content_hash",
+             "does not match the content (" + actual + "): the file was edited or damaged");
   }
   return a;
 }

@@ -13,7 +13,8 @@ void fuse_pairs(ExecLine* lines, std::uint32_t count) {
     const ExecLine& second = lines[l + 1];
     if (fusable_index(first.op) < 0 || fusable_index(second.op) < 0) continue;
     if (first.forward > kForwardA || second.forward != kForwardA) continue;
-    lines[l].dispatch = static_cast<std::uint8_t>(pair_dispatch(first.op, first.forward, second.op));
+    lines[l].dispatch =
+        static_cast<std::uint8_t>(pair_dispatch(first.op, first.forward, second.op));
     ++l;
   }
 }
@@ -30,18 +31,24 @@ CompiledAgent compile_agent(const Agent& agent) {
   for (std::size_t p = 0; p < agent.programs.size(); ++p) {
     const Program& prog = agent.programs[p];
     const ProgramAnalysis analysis = analyse_program(agent, prog);
-    const std::uint32_t pool_offset = const_base + static_cast<std::uint32_t>(c.constant_pool.size());
+    const std::uint32_t pool_offset =
+        const_base + static_cast<std::uint32_t>(c.constant_pool.size());
     c.constant_pool.insert(c.constant_pool.end(), prog.constants.begin(), prog.constants.end());
-    ExecProgram ep{static_cast<std::uint32_t>(c.lines.size()), 0,
+    ExecProgram ep{static_cast<std::uint32_t>(c.lines.size()),
+                   0,
                    static_cast<std::uint32_t>(c.read_pool.size()),
                    static_cast<std::uint32_t>(analysis.read_set.size()),
                    static_cast<std::uint32_t>(prog.lines.size()),
-                   static_cast<std::uint32_t>(c.zero_pool.size()), 0};
+                   static_cast<std::uint32_t>(c.zero_pool.size()),
+                   0};
     auto resolve = [&](const Operand& o) -> std::uint32_t {
       switch (o.source) {
-        case kRegisters: return o.location % c.nb_registers;
-        case kConstants: return pool_offset + o.location % nconst;
-        default: return kObservationOperand | (o.location % c.observation_size);
+        case kRegisters:
+          return o.location % c.nb_registers;
+        case kConstants:
+          return pool_offset + o.location % nconst;
+        default:
+          return kObservationOperand | (o.location % c.observation_size);
       }
     };
     for (std::size_t l = 0; l < prog.lines.size(); ++l) {
@@ -56,7 +63,8 @@ CompiledAgent compile_agent(const Agent& agent) {
         if (a == previous) forward |= kForwardA;
         if (opcode_arity(op) > 1 && b == previous) forward |= kForwardB;
       }
-      c.lines.push_back({op, line.destination, forward, static_cast<std::uint8_t>(single_dispatch(op, forward)), a, b});
+      c.lines.push_back({op, line.destination, forward,
+                         static_cast<std::uint8_t>(single_dispatch(op, forward)), a, b});
     }
     ep.line_count = static_cast<std::uint32_t>(c.lines.size()) - ep.first_line;
     fuse_pairs(c.lines.data() + ep.first_line, ep.line_count);
@@ -92,7 +100,8 @@ CompiledAgent compile_agent(const Agent& agent) {
 
 std::vector<double> make_memory(const CompiledAgent& agent) {
   std::vector<double> memory(agent.memory_size, 0.0);
-  std::copy(agent.constant_pool.begin(), agent.constant_pool.end(), memory.begin() + agent.nb_registers);
+  std::copy(agent.constant_pool.begin(), agent.constant_pool.end(),
+            memory.begin() + agent.nb_registers);
   return memory;
 }
 

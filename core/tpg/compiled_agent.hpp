@@ -45,8 +45,8 @@ inline constexpr unsigned kPairDispatchBase = 4u * kOpcodeCount;
 // Position of op in TPGX_FUSABLE, or -1.
 constexpr int fusable_index(Opcode op) {
   int i = 0;
-#define TPGX_FUSABLE_INDEX(name) \
-  if (op == Opcode::name) return i;  \
+#define TPGX_FUSABLE_INDEX(name)    \
+  if (op == Opcode::name) return i; \
   ++i;
   TPGX_FUSABLE(TPGX_FUSABLE_INDEX)
 #undef TPGX_FUSABLE_INDEX
@@ -83,15 +83,15 @@ struct ExecEdge {
 struct CompiledAgent {
   std::uint32_t nb_registers = 0;
   std::uint32_t observation_size = 0;
-  std::uint32_t memory_size = 0;       // registers + constant pool
+  std::uint32_t memory_size = 0;  // registers + constant pool
   std::vector<ExecLine> lines;
   std::vector<ExecProgram> programs;
   std::vector<std::uint16_t> read_pool;
   std::vector<std::uint8_t> zero_pool;
   std::vector<ExecTeam> teams;
   std::vector<ExecEdge> edges;
-  std::vector<int> action_ids;           // action vertex -> environment action id
-  std::vector<double> constant_pool;     // copied into every DecisionState once
+  std::vector<int> action_ids;        // action vertex -> environment action id
+  std::vector<double> constant_pool;  // copied into every DecisionState once
   std::vector<VertexRef> roots;
 };
 

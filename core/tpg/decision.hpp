@@ -17,7 +17,9 @@ namespace tpgx::tpg {
 class DecisionState {
  public:
   explicit DecisionState(const CompiledAgent& agent)
-      : memory_(make_memory(agent)), bid_(agent.programs.size(), 0.0), stamp_(agent.programs.size(), 0) {}
+      : memory_(make_memory(agent)),
+        bid_(agent.programs.size(), 0.0),
+        stamp_(agent.programs.size(), 0) {}
 
   // Starts a new decision on `observation` (read in place, so it must outlive the decision):
   // forgets cached bids (by advancing the stamp).
@@ -48,9 +50,9 @@ class DecisionState {
 };
 
 struct Decision {
-  int action_id = -1;              // the environment's action
+  int action_id = -1;  // the environment's action
   std::uint32_t action_vertex = 0;
-  std::uint32_t path_length = 0;   // vertices visited, root and final action included
+  std::uint32_t path_length = 0;  // vertices visited, root and final action included
 };
 
 // Hooks a caller can observe a decision through (explain/ records traces with them). Every

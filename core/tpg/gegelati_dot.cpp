@@ -79,15 +79,16 @@ Line parse_line(const std::string& text, const std::string& where) {
   long long v[6];
   char sep[5];
   int consumed = 0;
-  const int n = std::sscanf(text.c_str(), "%lld%c%lld%c%lld%c%lld%c%lld%c%lld%n", &v[0], &sep[0],
-                            &v[1], &sep[1], &v[2], &sep[2], &v[3], &sep[3], &v[4], &sep[4], &v[5],
-                            &consumed);
+  const int n =
+      std::sscanf(text.c_str(), "%lld%c%lld%c%lld%c%lld%c%lld%c%lld%n", &v[0], &sep[0], &v[1],
+                  &sep[1], &v[2], &sep[2], &v[3], &sep[3], &v[4], &sep[4], &v[5], &consumed);
   if (n != 11 || sep[0] != '|' || sep[1] != '&' || sep[2] != '|' || sep[3] != '#' ||
       sep[4] != '|' || static_cast<std::size_t>(consumed) != text.size())
     throw ConfigError(where + ": program line '" + text +
                       "' is not of the form instr|dest&src|loc#src|loc");
   for (long long x : v)
-    if (x < 0 || x > 65535) throw ConfigError(where + ": program line '" + text + "' has a value out of range");
+    if (x < 0 || x > 65535)
+      throw ConfigError(where + ": program line '" + text + "' has a value out of range");
   if (v[0] > 255 || v[1] > 255 || v[2] > 255 || v[4] > 255)
     throw ConfigError(where + ": program line '" + text + "' has a value out of range");
   Line line;
@@ -159,7 +160,8 @@ Agent import_gegelati_dot_text(const std::string& text, const std::string& origi
       if (label.empty() || *end != '\0' || id < 0 || id > (1 << 20))
         throw ConfigError(origin + ": action node " + name + " has label '" + label +
                           "', expected an action id");
-      auto [it, inserted] = action_of_label.emplace(label, static_cast<std::uint32_t>(a.actions.size()));
+      auto [it, inserted] =
+          action_of_label.emplace(label, static_cast<std::uint32_t>(a.actions.size()));
       if (inserted) a.actions.push_back({static_cast<int>(id), label});
       action_of_node[n] = it->second;
     }
@@ -259,7 +261,8 @@ std::string export_gegelati_dot(const Agent& a) {
   std::map<std::pair<std::uint32_t, VertexRef>, std::uint32_t> printed;  // (program, dest) -> P
   std::uint32_t next_p = 0, next_a = 0;
   auto action_node = [&](std::uint32_t action) {
-    out << "\t\tA" << next_a << " [fillcolor=\"#ff3366\" shape=box margin=0.03 width=0 height=0 label=\""
+    out << "\t\tA" << next_a
+        << " [fillcolor=\"#ff3366\" shape=box margin=0.03 width=0 height=0 label=\""
         << a.actions[action].id << "\"]\n";
     return next_a++;
   };

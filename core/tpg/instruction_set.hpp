@@ -11,17 +11,17 @@
 
 namespace tpgx::tpg {
 
-#define TPGX_INSTRUCTIONS(X)                 \
-  X(minus, 2, a - b)                         \
-  X(add, 2, a + b)                           \
-  X(mult, 2, a * b)                          \
-  X(div, 2, a / b)                           \
-  X(max, 2, (a < b) ? b : a)                 \
-  X(exp, 1, std::exp(a))                     \
-  X(ln, 1, std::log(a))                      \
-  X(cos, 1, std::cos(a))                     \
-  X(sin, 1, std::sin(a))                     \
-  X(tan, 1, std::tan(a))                     \
+#define TPGX_INSTRUCTIONS(X) \
+  X(minus, 2, a - b)         \
+  X(add, 2, a + b)           \
+  X(mult, 2, a* b)           \
+  X(div, 2, a / b)           \
+  X(max, 2, (a < b) ? b : a) \
+  X(exp, 1, std::exp(a))     \
+  X(ln, 1, std::log(a))      \
+  X(cos, 1, std::cos(a))     \
+  X(sin, 1, std::sin(a))     \
+  X(tan, 1, std::tan(a))     \
   X(relu, 1, (a > 0) ? a : 0.0)
 
 // Opcodes of every instruction the engine knows (an agent's instruction set names a subset).

@@ -30,7 +30,9 @@ inline double run_program(const CompiledAgent& agent, const ExecProgram& program
   // An operand's base is chosen by its top bit without a branch (which would mispredict on
   // evolved code): the two bases sit in a little array.
   const double* const bases[2] = {memory, observation};
-  const auto operand = [&bases](std::uint32_t x) { return bases[x >> 31][x & ~kObservationOperand]; };
+  const auto operand = [&bases](std::uint32_t x) {
+    return bases[x >> 31][x & ~kObservationOperand];
+  };
   const std::uint8_t* zero = agent.zero_pool.data() + program.first_zero;
   for (std::uint32_t i = 0; i < program.zero_count; ++i) memory[zero[i]] = 0.0;
   const ExecLine* line = agent.lines.data() + program.first_line;
@@ -39,31 +41,31 @@ inline double run_program(const CompiledAgent& agent, const ExecProgram& program
   while (line != end) {
     switch (line->dispatch) {
       // One line: four handlers per instruction, one per forwarding pattern.
-#define TPGX_SINGLE(name, forward, a_value, b_value)                                    \
-  case single_dispatch(Opcode::name, forward):                                          \
-    prev = instruction_value<Opcode::name>(a_value, b_value);                           \
-    memory[line->destination] = prev;                                                   \
-    line += 1;                                                                          \
+#define TPGX_SINGLE(name, forward, a_value, b_value)          \
+  case single_dispatch(Opcode::name, forward):                \
+    prev = instruction_value<Opcode::name>(a_value, b_value); \
+    memory[line->destination] = prev;                         \
+    line += 1;                                                \
     break;
-#define TPGX_SINGLES(name, arity, expr)                           \
-  TPGX_SINGLE(name, 0, operand(line->a), operand(line->b))        \
-  TPGX_SINGLE(name, kForwardA, prev, operand(line->b))            \
-  TPGX_SINGLE(name, kForwardB, operand(line->a), prev)            \
+#define TPGX_SINGLES(name, arity, expr)                    \
+  TPGX_SINGLE(name, 0, operand(line->a), operand(line->b)) \
+  TPGX_SINGLE(name, kForwardA, prev, operand(line->b))     \
+  TPGX_SINGLE(name, kForwardB, operand(line->a), prev)     \
   TPGX_SINGLE(name, kForwardA | kForwardB, prev, prev)
       TPGX_INSTRUCTIONS(TPGX_SINGLES)
 #undef TPGX_SINGLES
 #undef TPGX_SINGLE
       // Two lines; the second's operand a is the first's result.
-#define TPGX_PAIR(first, second, forward, a_value)                                       \
-  case pair_dispatch(Opcode::first, forward, Opcode::second):                            \
-    prev = instruction_value<Opcode::first>(a_value, operand(line->b));                  \
-    memory[line->destination] = prev;                                                    \
-    prev = instruction_value<Opcode::second>(prev, operand(line[1].b));                  \
-    memory[line[1].destination] = prev;                                                  \
-    line += 2;                                                                           \
+#define TPGX_PAIR(first, second, forward, a_value)                      \
+  case pair_dispatch(Opcode::first, forward, Opcode::second):           \
+    prev = instruction_value<Opcode::first>(a_value, operand(line->b)); \
+    memory[line->destination] = prev;                                   \
+    prev = instruction_value<Opcode::second>(prev, operand(line[1].b)); \
+    memory[line[1].destination] = prev;                                 \
+    line += 2;                                                          \
     break;
-#define TPGX_PAIRS_OF(first, second)                  \
-  TPGX_PAIR(first, second, 0, operand(line->a))       \
+#define TPGX_PAIRS_OF(first, second)            \
+  TPGX_PAIR(first, second, 0, operand(line->a)) \
   TPGX_PAIR(first, second, kForwardA, prev)
 #define TPGX_PAIRS(first) TPGX_FUSABLE_WITH(TPGX_PAIRS_OF, first)
       TPGX_FUSABLE(TPGX_PAIRS)

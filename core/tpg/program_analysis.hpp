@@ -9,8 +9,8 @@
 namespace tpgx::tpg {
 
 struct ProgramAnalysis {
-  std::vector<char> effective;             // per line: 1 when the line can influence r0
-  std::vector<std::uint16_t> read_set;     // sorted unique observation indices read by effective lines
+  std::vector<char> effective;          // per line: 1 when the line can influence r0
+  std::vector<std::uint16_t> read_set;  // sorted unique observation indices read by effective lines
   int effective_count = 0;
 };
 

@@ -79,11 +79,17 @@ PolicyFactory agent_policy(const tpg::Agent& agent, std::size_t root_index) {
 nlohmann::json eval_summary_to_json(const EvalSummary& s) {
   nlohmann::json episodes = nlohmann::json::array();
   for (const EpisodeResult& e : s.episodes)
-    episodes.push_back({{"seed", e.seed}, {"outcome", forest::outcome_name(e.outcome)},
-                        {"final_y", e.final_y}, {"steps", e.steps}, {"tpg_score", e.tpg_score},
+    episodes.push_back({{"seed", e.seed},
+                        {"outcome", forest::outcome_name(e.outcome)},
+                        {"final_y", e.final_y},
+                        {"steps", e.steps},
+                        {"tpg_score", e.tpg_score},
                         {"ppo_return", e.ppo_return}});
-  return {{"accuracy", s.accuracy}, {"mean_final_y", s.mean_final_y}, {"goals", s.goals},
-          {"collisions", s.collisions}, {"truncations", s.truncations},
+  return {{"accuracy", s.accuracy},
+          {"mean_final_y", s.mean_final_y},
+          {"goals", s.goals},
+          {"collisions", s.collisions},
+          {"truncations", s.truncations},
           {"episodes", std::move(episodes)}};
 }
 

@@ -44,8 +44,8 @@ struct EpisodeResult {
 
 struct EvalSummary {
   std::vector<EpisodeResult> episodes;
-  double accuracy = 0;       // share of episodes that reached the goal
-  double mean_final_y = 0;   // the study's "distance", metres
+  double accuracy = 0;      // share of episodes that reached the goal
+  double mean_final_y = 0;  // the study's "distance", metres
   int goals = 0, collisions = 0, truncations = 0;
 };
 

@@ -7,7 +7,8 @@ namespace tpgx {
 
 void write_cbor_atomic(const std::filesystem::path& path, const nlohmann::json& document) {
   const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(document);
-  write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  write_file_atomic(path,
+                    std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 nlohmann::json read_cbor_file(const std::filesystem::path& path, const std::string& what) {

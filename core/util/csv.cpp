@@ -77,8 +77,7 @@ ObservationTable parse_observation_csv(const std::string& text, const std::strin
     if (table.width == 0) table.width = count;
     if (count != table.width) {
       throw ConfigError(origin + ": line " + std::to_string(line_no) + ": " +
-                        std::to_string(count) + " values, expected " +
-                        std::to_string(table.width));
+                        std::to_string(count) + " values, expected " + std::to_string(table.width));
     }
   }
   if (table.values.empty()) throw ConfigError(origin + ": no observations");

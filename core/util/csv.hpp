@@ -8,8 +8,8 @@
 namespace tpgx {
 
 struct ObservationTable {
-  std::size_t width = 0;          // values per observation
-  std::vector<double> values;     // row-major, rows() * width
+  std::size_t width = 0;       // values per observation
+  std::vector<double> values;  // row-major, rows() * width
   std::size_t rows() const { return width ? values.size() / width : 0; }
   const double* row(std::size_t i) const { return values.data() + i * width; }
 };

@@ -60,7 +60,8 @@ class Rng {
   std::uint64_t below(std::uint64_t n) {
     const std::uint64_t limit = max() - max() % n;
     std::uint64_t x;
-    do x = (*this)(); while (x >= limit);
+    do x = (*this)();
+    while (x >= limit);
     return x % n;
   }
   // True with probability p.

@@ -24,16 +24,16 @@ inline bool fixtures_required() {
 }
 
 // Use at the top of a test: skips (or fails in CI) when the fixture folder is missing.
-#define TPGX_REQUIRE_GEGELATI_FIXTURES()                                                     \
-  do {                                                                                       \
-    const auto dir_ = ::tpgx::testing::gegelati_fixture_dir();                               \
-    if (!std::filesystem::exists(dir_ / "gegelati_full.dot")) {                              \
-      if (::tpgx::testing::fixtures_required())                                              \
-        FAIL() << "GEGELATI fixtures are required (TPGX_REQUIRE_FIXTURES) but missing at "   \
-               << dir_;                                                                      \
-      GTEST_SKIP() << "GEGELATI fixtures not found at " << dir_                              \
-                   << " (set TPGX_GEGELATI_FIXTURES); skipping";                             \
-    }                                                                                        \
+#define TPGX_REQUIRE_GEGELATI_FIXTURES()                                                   \
+  do {                                                                                     \
+    const auto dir_ = ::tpgx::testing::gegelati_fixture_dir();                             \
+    if (!std::filesystem::exists(dir_ / "gegelati_full.dot")) {                            \
+      if (::tpgx::testing::fixtures_required())                                            \
+        FAIL() << "GEGELATI fixtures are required (TPGX_REQUIRE_FIXTURES) but missing at " \
+               << dir_;                                                                    \
+      GTEST_SKIP() << "GEGELATI fixtures not found at " << dir_                            \
+                   << " (set TPGX_GEGELATI_FIXTURES); skipping";                           \
+    }                                                                                      \
   } while (0)
 
 // Rows of a CSV file with a header line, as strings.

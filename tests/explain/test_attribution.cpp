@@ -26,11 +26,14 @@ struct PathObserver : tpg::NullObserver {
   void on_winner(std::uint32_t team, std::uint32_t edge) { winners.emplace_back(team, edge); }
 };
 
-bool same_bits(double a, double b) { return std::isnan(a) ? std::isnan(b) : a == b && std::signbit(a) == std::signbit(b); }
+bool same_bits(double a, double b) {
+  return std::isnan(a) ? std::isnan(b) : a == b && std::signbit(a) == std::signbit(b);
+}
 
 // Property: beams outside the union of the executed programs' read sets never change the path,
 // any bid on it, or the action, whatever values (even NaN and infinities) they take.
-void check_unread_beams_do_not_matter(const tpg::Agent& agent, std::uint64_t seed, std::size_t max_steps) {
+void check_unread_beams_do_not_matter(const tpg::Agent& agent, std::uint64_t seed,
+                                      std::size_t max_steps) {
   const tpg::CompiledAgent compiled = tpg::compile_agent(agent);
   const EpisodeTrace t = trace_episode(agent, study_forest(), seed, 0);
   tpg::DecisionState state(compiled);
@@ -46,7 +49,8 @@ void check_unread_beams_do_not_matter(const tpg::Agent& agent, std::uint64_t see
     for (int trial = 0; trial < 6; ++trial) {
       std::vector<double> x(obs.begin(), obs.end());
       for (std::size_t b = 0; b < x.size(); ++b)
-        if (!is_read[b]) x[b] = trial < 3 ? rng.uniform01() : specials[rng.below(std::size(specials))];
+        if (!is_read[b])
+          x[b] = trial < 3 ? rng.uniform01() : specials[rng.below(std::size(specials))];
       PathObserver changed;
       const tpg::Decision d1 = tpg::decide(compiled, state, t.root_vertex, x.data(), changed);
       ASSERT_EQ(d1.action_id, d0.action_id) << "step " << i;
@@ -111,7 +115,8 @@ void for_each_step(std::size_t min_beams, std::size_t max_beams, std::size_t wan
       ++done;
     }
   }
-  EXPECT_EQ(done, wanted) << "not enough steps with " << min_beams << ".." << max_beams << " read beams";
+  EXPECT_EQ(done, wanted) << "not enough steps with " << min_beams << ".." << max_beams
+                          << " read beams";
 }
 
 double tolerance(const Attribution& a) {
@@ -132,35 +137,43 @@ TEST(Attribution, ExactShapleyIsEfficientAndMatchesTheDefinition) {
       EXPECT_NEAR(a.beams[i].shapley, reference[i], tolerance(a)) << "beam " << a.beams[i].beam;
     // A beam already at the baseline contributes nothing.
     for (const auto& b : a.beams)
-      if (b.value == kBeamBaseline) { EXPECT_EQ(b.shapley, 0); }
+      if (b.value == kBeamBaseline) {
+        EXPECT_EQ(b.shapley, 0);
+      }
   });
 }
 
 TEST(Attribution, SampledShapleyIsEfficientAndDeterministic) {
-  for_each_step(2, 72, 10, [](StepProbe& probe, const EpisodeTrace&, std::size_t) {
-    AttributionOptions o;
-    o.exact_cap = 0;  // force sampling
-    o.permutations = 300;
-    const Attribution a = attribute(probe, o, 5);
-    ASSERT_FALSE(a.exact);
-    double sum = 0;
-    for (const auto& b : a.beams) sum += b.shapley;
-    EXPECT_NEAR(sum, a.value_all - a.value_baseline, tolerance(a));
-    const Attribution again = attribute(probe, o, 5);
-    for (std::size_t i = 0; i < a.beams.size(); ++i) EXPECT_EQ(a.beams[i].shapley, again.beams[i].shapley);
-  }, /*players=*/true);
+  for_each_step(
+      2, 72, 10,
+      [](StepProbe& probe, const EpisodeTrace&, std::size_t) {
+        AttributionOptions o;
+        o.exact_cap = 0;  // force sampling
+        o.permutations = 300;
+        const Attribution a = attribute(probe, o, 5);
+        ASSERT_FALSE(a.exact);
+        double sum = 0;
+        for (const auto& b : a.beams) sum += b.shapley;
+        EXPECT_NEAR(sum, a.value_all - a.value_baseline, tolerance(a));
+        const Attribution again = attribute(probe, o, 5);
+        for (std::size_t i = 0; i < a.beams.size(); ++i)
+          EXPECT_EQ(a.beams[i].shapley, again.beams[i].shapley);
+      },
+      /*players=*/true);
 }
 
 TEST(Attribution, PathMarginOfTheRecordedObservationIsTheSmallestRecordedMargin) {
   for_each_step(0, 72, 30, [](StepProbe& probe, const EpisodeTrace& t, std::size_t i) {
     double smallest = kMarginClamp;
-    for (const TeamVisit& v : t.path(i)) smallest = std::min(smallest, std::min(v.margin, kMarginClamp));
+    for (const TeamVisit& v : t.path(i))
+      smallest = std::min(smallest, std::min(v.margin, kMarginClamp));
     EXPECT_EQ(probe.path_margin(probe.observation().data()), smallest);
   });
 }
 
 // Every reported threshold flips the action at the threshold and keeps it one double before.
-void check_thresholds(const tpg::Agent& agent, std::uint64_t seed, std::size_t stride, std::size_t& found) {
+void check_thresholds(const tpg::Agent& agent, std::uint64_t seed, std::size_t stride,
+                      std::size_t& found) {
   const tpg::CompiledAgent compiled = tpg::compile_agent(agent);
   const EpisodeTrace t = trace_episode(agent, study_forest(), seed, 0);
   for (std::size_t i = 0; i < t.steps.size(); i += stride) {
@@ -176,11 +189,15 @@ void check_thresholds(const tpg::Agent& agent, std::uint64_t seed, std::size_t s
         EXPECT_NE(at.action_id, probe.action_id()) << "step " << i << " beam " << th.beam;
         EXPECT_EQ(at.action_id, c->new_action_id);
         x[th.beam] = c->before;
-        EXPECT_EQ(probe.decide(x.data()).action_id, probe.action_id()) << "step " << i << " beam " << th.beam;
+        EXPECT_EQ(probe.decide(x.data()).action_id, probe.action_id())
+            << "step " << i << " beam " << th.beam;
         EXPECT_GE(c->threshold, 0.0);
         EXPECT_LE(c->threshold, 1.0);
-        if (c == &th.lower) { EXPECT_LT(c->threshold, th.value); }
-        else { EXPECT_GT(c->threshold, th.value); }
+        if (c == &th.lower) {
+          EXPECT_LT(c->threshold, th.value);
+        } else {
+          EXPECT_GT(c->threshold, th.value);
+        }
       }
     }
   }
@@ -218,7 +235,8 @@ TEST(Attribution, FragileStepsComeSmallestMarginFirst) {
   const EpisodeTrace t = trace_episode(random_agent(5), study_forest(), 2, 0);
   const auto fragile = fragile_steps(t, 10);
   ASSERT_FALSE(fragile.empty());
-  for (std::size_t k = 1; k < fragile.size(); ++k) EXPECT_LE(fragile[k - 1].margin, fragile[k].margin);
+  for (std::size_t k = 1; k < fragile.size(); ++k)
+    EXPECT_LE(fragile[k - 1].margin, fragile[k].margin);
   for (std::size_t i = 0; i < t.steps.size(); ++i)
     for (const TeamVisit& v : t.path(i)) EXPECT_GE(v.margin, fragile.front().margin);
 }

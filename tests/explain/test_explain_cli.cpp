@@ -32,7 +32,8 @@ std::string quoted(const fs::path& p) {
 
 CliRun run_cli(const explain_test::TempDir& dir, const std::string& args) {
   const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command = quoted(TPGX_CLI_PATH) + " " + args + " >" + quoted(out) + " 2>" + quoted(err);
+  const std::string command =
+      quoted(TPGX_CLI_PATH) + " " + args + " >" + quoted(out) + " 2>" + quoted(err);
   const int raw = std::system(command.c_str());
   CliRun r;
   r.code = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -52,7 +53,8 @@ class ExplainCli : public ::testing::Test {
   explain_test::TempDir dir_;
   fs::path agent_ = dir_ / "agent.json", other_ = dir_ / "other.json", trace_ = dir_ / "trace.json";
   std::string trace_cmd() const {
-    return "trace " + quoted(agent_) + " --env " + quoted(env_file()) + " --seed 3 -o " + quoted(trace_);
+    return "trace " + quoted(agent_) + " --env " + quoted(env_file()) + " --seed 3 -o " +
+           quoted(trace_);
   }
 };
 
@@ -97,8 +99,8 @@ TEST_F(ExplainCli, BadInputsExitWith2) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("junk.json"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("agent_hash"), std::string::npos) << r.err;
-  r = run_cli(dir_, "trace " + quoted(agent_) + " --env " + quoted(env_file()) + " --seed 1 --root 999 -o " +
-                        quoted(trace_));
+  r = run_cli(dir_, "trace " + quoted(agent_) + " --env " + quoted(env_file()) +
+                        " --seed 1 --root 999 -o " + quoted(trace_));
   EXPECT_EQ(r.code, 2) << r.err;
   r = run_cli(dir_, "stats " + quoted(agent_) + " --env " + quoted(env_file()) + " --seeds 5..2");
   EXPECT_EQ(r.code, 2) << r.err;
@@ -108,8 +110,8 @@ TEST_F(ExplainCli, BadInputsExitWith2) {
 
 TEST_F(ExplainCli, StatsJson) {
   const fs::path out = dir_ / "stats.json";
-  CliRun r = run_cli(dir_, "stats " + quoted(agent_) + " --env " + quoted(env_file()) + " --seeds 0..4 --json -o " +
-                            quoted(out));
+  CliRun r = run_cli(dir_, "stats " + quoted(agent_) + " --env " + quoted(env_file()) +
+                               " --seeds 0..4 --json -o " + quoted(out));
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json printed = parse_json_text(r.out, "stdout");
   EXPECT_EQ(printed, load_json_file(out));

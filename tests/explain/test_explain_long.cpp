@@ -12,13 +12,14 @@ namespace {
 using explain_test::play_untraced;
 using explain_test::study_forest;
 
-void expect_identical(const tpg::Agent& agent, const forest::ForestConfig& config, std::uint64_t seed,
-                      std::uint32_t root) {
+void expect_identical(const tpg::Agent& agent, const forest::ForestConfig& config,
+                      std::uint64_t seed, std::uint32_t root) {
   const EpisodeTrace t = trace_episode(agent, config, seed, root);
   const auto u = play_untraced(agent, config, seed, agent.roots[root]);
   ASSERT_EQ(t.steps.size(), u.actions.size()) << "seed " << seed << " root " << root;
   for (std::size_t i = 0; i < u.actions.size(); ++i) {
-    ASSERT_EQ(t.steps[i].action_id, u.actions[i]) << "seed " << seed << " root " << root << " step " << i;
+    ASSERT_EQ(t.steps[i].action_id, u.actions[i])
+        << "seed " << seed << " root " << root << " step " << i;
     ASSERT_EQ(t.steps[i].visit_count + 1, u.path_lengths[i]);
   }
   ASSERT_EQ(t.outcome, u.outcome);
@@ -36,8 +37,11 @@ TEST(ExplainLong, TracingNeverChangesADecision) {
     o.max_lines = 3 + static_cast<int>(a % 12);
     const tpg::Agent agent = make_random_agent(1000 + a, o);
     for (std::uint64_t seed = 0; seed < 20; ++seed) {
-      const forest::ForestConfig& config = seed % 3 == 0 ? study_forest() : seed % 3 == 1 ? dense : moving;
-      for (std::uint32_t root = 0; root < agent.roots.size(); ++root) expect_identical(agent, config, seed, root);
+      const forest::ForestConfig& config = seed % 3 == 0   ? study_forest()
+                                           : seed % 3 == 1 ? dense
+                                                           : moving;
+      for (std::uint32_t root = 0; root < agent.roots.size(); ++root)
+        expect_identical(agent, config, seed, root);
     }
   }
 }
@@ -46,7 +50,8 @@ TEST(ExplainLong, TracingNeverChangesAGegelatiDecision) {
   TPGX_REQUIRE_GEGELATI_FIXTURES();
   const tpg::Agent full = explain_test::fixture_agent("gegelati_full.dot");
   for (std::uint32_t root = 0; root < full.roots.size(); ++root)
-    for (std::uint64_t seed = 0; seed < 10; ++seed) expect_identical(full, study_forest(), seed, root);
+    for (std::uint64_t seed = 0; seed < 10; ++seed)
+      expect_identical(full, study_forest(), seed, root);
 }
 
 TEST(ExplainLong, UnreadBeamsNeverMatterOverWholeEpisodes) {
@@ -62,7 +67,8 @@ TEST(ExplainLong, UnreadBeamsNeverMatterOverWholeEpisodes) {
       std::vector<double> x(t.observation(i).begin(), t.observation(i).end());
       for (std::size_t b = 0; b < x.size(); ++b)
         if (!is_read[b]) x[b] = rng.uniform01();
-      ASSERT_EQ(tpg::decide(compiled, state, t.root_vertex, x.data()).action_id, t.steps[i].action_id)
+      ASSERT_EQ(tpg::decide(compiled, state, t.root_vertex, x.data()).action_id,
+                t.steps[i].action_id)
           << "agent " << a << " step " << i;
     }
   }

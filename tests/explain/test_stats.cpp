@@ -32,7 +32,9 @@ void expect_counts_add_up(const tpg::Agent& agent, std::uint32_t root, SeedRange
     }
     EXPECT_EQ(s.team_visits[t], wins) << "team " << t << ": visits = wins of its edges";
     all_visits += s.team_visits[t];
-    if (!s.structure.reachable[t]) { EXPECT_EQ(s.team_visits[t], 0u); }
+    if (!s.structure.reachable[t]) {
+      EXPECT_EQ(s.team_visits[t], 0u);
+    }
   }
   for (std::uint32_t t = 0; t < agent.teams.size(); ++t) {
     const bool is_root = s.root_vertex == tpg::VertexRef{tpg::VertexRef::kTeam, t};
@@ -56,8 +58,11 @@ void expect_counts_add_up(const tpg::Agent& agent, std::uint32_t root, SeedRange
     expected_reads += s.program_executions[p] * compiled.programs[p].read_count;
   for (std::uint32_t e = 0; e < compiled.edges.size(); ++e)
     expected_win_reads += s.edge_wins[e] * compiled.programs[compiled.edges[e].program].read_count;
-  EXPECT_EQ(std::accumulate(s.beam_reads_by_execution.begin(), s.beam_reads_by_execution.end(), 0ull), expected_reads);
-  EXPECT_EQ(std::accumulate(s.beam_reads_by_win.begin(), s.beam_reads_by_win.end(), 0ull), expected_win_reads);
+  EXPECT_EQ(
+      std::accumulate(s.beam_reads_by_execution.begin(), s.beam_reads_by_execution.end(), 0ull),
+      expected_reads);
+  EXPECT_EQ(std::accumulate(s.beam_reads_by_win.begin(), s.beam_reads_by_win.end(), 0ull),
+            expected_win_reads);
 }
 
 TEST(Stats, CountsAddUpForRandomAgents) {
@@ -68,7 +73,8 @@ TEST(Stats, CountsAddUpForGegelatiAgents) {
   TPGX_REQUIRE_GEGELATI_FIXTURES();
   expect_counts_add_up(fixture_agent("gegelati_best.dot"), 0, {0, 19});
   const tpg::Agent full = fixture_agent("gegelati_full.dot");
-  for (std::uint32_t root = 0; root < full.roots.size(); root += 7) expect_counts_add_up(full, root, {0, 4});
+  for (std::uint32_t root = 0; root < full.roots.size(); root += 7)
+    expect_counts_add_up(full, root, {0, 4});
 }
 
 TEST(Stats, StructureFromBoostGraph) {
@@ -77,8 +83,13 @@ TEST(Stats, StructureFromBoostGraph) {
   a.actions = {{0, "a0"}, {1, "a1"}};
   a.programs.push_back({{}, std::vector<double>(a.nb_constants, 0)});
   auto edge = [](std::uint32_t team) { return tpg::Edge{0, {tpg::VertexRef::kTeam, team}}; };
-  const tpg::Edge to_action{0, {tpg::VertexRef::kAction, 0}}, to_action1{0, {tpg::VertexRef::kAction, 1}};
-  a.teams = {{{edge(1), edge(2)}}, {{edge(3), to_action}}, {{edge(3)}}, {{to_action, to_action1}}, {{edge(3)}}};
+  const tpg::Edge to_action{0, {tpg::VertexRef::kAction, 0}},
+      to_action1{0, {tpg::VertexRef::kAction, 1}};
+  a.teams = {{{edge(1), edge(2)}},
+             {{edge(3), to_action}},
+             {{edge(3)}},
+             {{to_action, to_action1}},
+             {{edge(3)}}};
   a.roots = tpg::compute_roots(a);
   const GraphStructure s = analyse_structure(a, {tpg::VertexRef::kTeam, 0});
   EXPECT_EQ(s.reachable, (std::vector<char>{1, 1, 1, 1, 0}));

@@ -29,7 +29,8 @@ void expect_same_decisions(const tpg::Agent& agent, std::uint64_t seed, std::uin
   for (std::size_t i = 0; i < trace.steps.size(); ++i) {
     ASSERT_EQ(trace.steps[i].action_id, untraced.actions[i]) << "seed " << seed << " step " << i;
     // path_length counts the final action vertex too.
-    ASSERT_EQ(trace.steps[i].visit_count + 1, untraced.path_lengths[i]) << "seed " << seed << " step " << i;
+    ASSERT_EQ(trace.steps[i].visit_count + 1, untraced.path_lengths[i])
+        << "seed " << seed << " step " << i;
   }
   EXPECT_EQ(trace.outcome, untraced.outcome);
 }
@@ -44,7 +45,8 @@ TEST(Trace, GivesTheUntracedDecisionsOfGegelatiAgents) {
   const tpg::Agent best = fixture_agent("gegelati_best.dot");
   for (std::uint64_t seed = 0; seed < 10; ++seed) expect_same_decisions(best, seed, 0);
   const tpg::Agent full = fixture_agent("gegelati_full.dot");
-  for (std::uint32_t root = 0; root < full.roots.size(); root += 5) expect_same_decisions(full, root, root);
+  for (std::uint32_t root = 0; root < full.roots.size(); root += 5)
+    expect_same_decisions(full, root, root);
 }
 
 // Everything a step records agrees with itself and with the agent.
@@ -73,9 +75,12 @@ TEST(Trace, StepRecordsAreConsistent) {
       }
       const EdgeBid& winner = t.edges(v)[v.winner];
       EXPECT_EQ(winner.ranked_bid, best);
-      for (std::size_t e = v.winner + 1; e < v.bid_count; ++e) EXPECT_LT(t.edges(v)[e].ranked_bid, best);
+      for (std::size_t e = v.winner + 1; e < v.bid_count; ++e)
+        EXPECT_LT(t.edges(v)[e].ranked_bid, best);
       EXPECT_GE(v.margin, 0);
-      if (v.bid_count == 1) { EXPECT_EQ(v.margin, INFINITY); }
+      if (v.bid_count == 1) {
+        EXPECT_EQ(v.margin, INFINITY);
+      }
     }
     const auto path = t.path(i);
     ASSERT_FALSE(path.empty());
@@ -86,7 +91,8 @@ TEST(Trace, StepRecordsAreConsistent) {
     for (const ProgramRun& r : t.programs(i)) {
       EXPECT_TRUE(ran.insert(r.program).second) << "a program runs once per decision";
       EXPECT_EQ(r.effective_lines, compiled.programs[r.program].line_count);
-      for (const BeamRead& read : t.read_values(r)) EXPECT_EQ(read.value, t.observation(i)[read.beam]);
+      for (const BeamRead& read : t.read_values(r))
+        EXPECT_EQ(read.value, t.observation(i)[read.beam]);
     }
     EXPECT_EQ(ran, expected_programs);
     for (std::size_t b = 0; b < t.observation_size; ++b)
@@ -179,7 +185,9 @@ TEST(TraceJson, EncodesNonFiniteBidsAsStrings) {
     }
     if (nan_seen || inf_seen) {
       const std::string text = trace_file_text(t);
-      if (nan_seen) { EXPECT_NE(text.find("\"nan\""), std::string::npos); }
+      if (nan_seen) {
+        EXPECT_NE(text.find("\"nan\""), std::string::npos);
+      }
       EXPECT_EQ(text.find("null"), std::string::npos);
       const auto d = first_difference(t, trace_from_json(parse_json_text(text, "m"), "m"));
       EXPECT_FALSE(d.has_value()) << d->describe();

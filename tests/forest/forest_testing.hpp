@@ -34,8 +34,8 @@ inline std::vector<double> brute_force_scan(const Lidar& lidar, std::span<const 
   std::vector<double> out(lidar.beams(), lidar.range());
   for (int i = 0; i < lidar.beams(); ++i) {
     for (const Tree& t : trees) {
-      const double hit = ray_circle_distance(x, y, lidar.dir_x(i), lidar.dir_y(i), t.x, t.y, t.r,
-                                             lidar.range());
+      const double hit =
+          ray_circle_distance(x, y, lidar.dir_x(i), lidar.dir_y(i), t.x, t.y, t.r, lidar.range());
       out[i] = std::min(out[i], hit);
     }
   }

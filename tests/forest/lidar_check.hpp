@@ -16,8 +16,9 @@ namespace tpgx::forest::forest_test {
 
 // Positions: uniform over the area, plus some just around a tree's surface (the cases where
 // rounding would matter). Returns how many beams hit something, to show the test saw hits.
-inline std::uint64_t expect_lidar_matches_brute_force(const ForestConfig& c, std::uint64_t first_seed,
-                                                      int forests, int positions) {
+inline std::uint64_t expect_lidar_matches_brute_force(const ForestConfig& c,
+                                                      std::uint64_t first_seed, int forests,
+                                                      int positions) {
   const Lidar lidar(c);
   std::vector<double> out(c.n_lidar_beams);
   std::uint64_t hits = 0;
@@ -30,7 +31,8 @@ inline std::uint64_t expect_lidar_matches_brute_force(const ForestConfig& c, std
         const Tree& t = trees[rng.below(trees.size())];
         const double angle = rng.uniform(0, 2 * std::numbers::pi);
         // On the surface within rounding, or a little outside it.
-        const double d = p % 2 == 0 ? t.r * (1 + rng.uniform(-1e-12, 1e-12)) : t.r + rng.uniform(0, 0.5);
+        const double d =
+            p % 2 == 0 ? t.r * (1 + rng.uniform(-1e-12, 1e-12)) : t.r + rng.uniform(0, 0.5);
         x = t.x + d * std::cos(angle);
         y = t.y + d * std::sin(angle);
       }
@@ -71,7 +73,8 @@ inline std::vector<ForestConfig> unusual_lidar_configs() {
 }
 
 // The check over the study's three configurations, and over the unusual ones.
-inline void expect_lidar_matches_on_study_configs(std::uint64_t first_seed, int forests, int positions) {
+inline void expect_lidar_matches_on_study_configs(std::uint64_t first_seed, int forests,
+                                                  int positions) {
   for (const ForestConfig& c : {static50(), static100(), dynamic()}) {
     EXPECT_GT(expect_lidar_matches_brute_force(c, first_seed, forests, positions), 10000u);
   }

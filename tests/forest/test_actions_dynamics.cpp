@@ -44,7 +44,7 @@ TEST(Actions, GeneraliseToOtherCounts) {
   expect_velocity(c, 3, -1.0, 0);
   EXPECT_EQ(action_label(c, 7), "right 1.0 m/s");
   c.nb_actions = 24;
-  c.nb_directions = 8;  // headings every 45 degrees, three speeds
+  c.nb_directions = 8;                             // headings every 45 degrees, three speeds
   const ActionVelocity v = action_velocity(c, 3);  // forward-left, 1/3 m/s
   EXPECT_NEAR(v.vx, -std::sqrt(0.5) / 3, 1e-15);
   EXPECT_NEAR(v.vy, std::sqrt(0.5) / 3, 1e-15);

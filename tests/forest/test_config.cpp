@@ -120,7 +120,8 @@ TEST(ForestConfig, UnknownKeysAreRejected) {
 
 TEST(ForestConfig, ExamplesLoad) {
   EXPECT_EQ(load_forest_config(forest_test::example_env("static50.json")), forest_test::static50());
-  EXPECT_EQ(load_forest_config(forest_test::example_env("static100.json")), forest_test::static100());
+  EXPECT_EQ(load_forest_config(forest_test::example_env("static100.json")),
+            forest_test::static100());
   const ForestConfig dynamic = load_forest_config(forest_test::example_env("dynamic.json"));
   EXPECT_EQ(dynamic, forest_test::dynamic());
   EXPECT_TRUE(dynamic.is_dynamic());

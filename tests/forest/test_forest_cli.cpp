@@ -76,7 +76,8 @@ TEST(ForestCli, JsonListsTheSeedsForest) {
 }
 
 TEST(ForestCli, TextIsATableWithACount) {
-  const CliResult run = cli("forest --env " + quoted(forest_test::example_env("static100.json")) + " --seed 3");
+  const CliResult run =
+      cli("forest --env " + quoted(forest_test::example_env("static100.json")) + " --seed 3");
   ASSERT_EQ(run.status, 0) << run.err;
   const auto n = generate_forest(forest_test::static100(), 3).size();
   EXPECT_NE(run.out.find("trees: " + std::to_string(n)), std::string::npos) << run.out;
@@ -114,7 +115,7 @@ TEST(ForestCli, HelpOnEveryCommand) {
 
 TEST(ForestCli, BenchSimEndsWithStepsPerSecond) {
   const CliResult run = cli("bench sim --env " + quoted(forest_test::example_env("static50.json")) +
-                      " --seconds 0.2 --seed 5");
+                            " --seconds 0.2 --seed 5");
   ASSERT_EQ(run.status, 0) << run.err;
   const auto last_start = run.out.rfind('\n', run.out.size() - 2);
   const std::string last = run.out.substr(last_start == std::string::npos ? 0 : last_start + 1);

@@ -100,8 +100,8 @@ TEST(ForestGeneration, DynamicRows) {
   for (int seed = 0; seed < kSeeds; ++seed) {
     const auto trees = generate_forest(c, seed);
     expect_placement_rules(c, trees);
-    const auto first_moving = std::find_if(trees.begin(), trees.end(),
-                                           [](const Tree& t) { return t.vx != 0; });
+    const auto first_moving =
+        std::find_if(trees.begin(), trees.end(), [](const Tree& t) { return t.vx != 0; });
     double top = c.y_lim.min;
     for (auto it = trees.begin(); it != first_moving; ++it) top = std::max(top, it->y + it->r);
     int n = 0;

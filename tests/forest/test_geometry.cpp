@@ -74,7 +74,7 @@ TEST(RectCircle, TouchingCountsAndAGapDoesNot) {
 
 // Fix 3: the study missed a circle containing the whole body.
 TEST(RectCircle, ContainmentEitherWayOverlaps) {
-  EXPECT_TRUE(rect_circle_overlap(1, 2, 0.1, 0.2, 1, 2, 5));      // circle contains the body
+  EXPECT_TRUE(rect_circle_overlap(1, 2, 0.1, 0.2, 1, 2, 5));          // circle contains the body
   EXPECT_TRUE(rect_circle_overlap(1, 2, 0.1, 0.2, 1.05, 2.1, 0.01));  // body contains the circle
 }
 
@@ -88,8 +88,8 @@ TEST(RectCircle, AgreesWithTheMinkowskiFormulationOnRandomCases) {
     const double cx = rng.uniform(-3, 3), cy = rng.uniform(-3, 3), r = rng.uniform(0.05, 1.5);
     const double ax = std::fabs(cx - rx), ay = std::fabs(cy - ry);
     const double kx = ax - hw, ky = ay - hh;
-    const bool expected = (ax <= hw && ay <= hh + r) || (ay <= hh && ax <= hw + r) ||
-                          (kx * kx + ky * ky <= r * r);
+    const bool expected =
+        (ax <= hw && ay <= hh + r) || (ay <= hh && ax <= hw + r) || (kx * kx + ky * ky <= r * r);
     const bool got = rect_circle_overlap(rx, ry, hw, hh, cx, cy, r);
     EXPECT_EQ(got, expected) << rx << " " << ry << " " << hw << " " << hh << " " << cx << " " << cy
                              << " " << r;

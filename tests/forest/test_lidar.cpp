@@ -13,9 +13,9 @@ namespace {
 TEST(Lidar, BeamLayoutFollowsTheStudy) {
   const Lidar lidar(forest_test::static50());
   ASSERT_EQ(lidar.beams(), 72);
-  EXPECT_EQ(lidar.dir_x(0), 1);    // right
+  EXPECT_EQ(lidar.dir_x(0), 1);  // right
   EXPECT_EQ(lidar.dir_y(0), 0);
-  EXPECT_EQ(lidar.dir_x(18), 0);   // forward
+  EXPECT_EQ(lidar.dir_x(18), 0);  // forward
   EXPECT_EQ(lidar.dir_y(18), 1);
   EXPECT_EQ(lidar.dir_x(36), -1);  // left
   EXPECT_EQ(lidar.dir_y(54), -1);  // backward

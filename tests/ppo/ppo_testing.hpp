@@ -11,7 +11,8 @@
 namespace tpgx::ppo::testing {
 
 inline forest::ForestConfig static50() {
-  return forest::load_forest_config(std::filesystem::path(TPGX_SOURCE_DIR) / "examples/envs/static50.json");
+  return forest::load_forest_config(std::filesystem::path(TPGX_SOURCE_DIR) /
+                                    "examples/envs/static50.json");
 }
 
 // Small enough for a unit test: 4 x 128 samples per rollout, 2 epochs of minibatches of 64.

@@ -14,8 +14,9 @@ TEST(PpoTrainingLong, MeanReturnImprovesOnStatic50) {
   const UpdateReport first = t.run_update();
   UpdateReport last = first;
   for (int u = 1; u < 40; ++u) last = t.run_update();
-  std::printf("mean return %.2f -> %.2f over %llu steps, goal rate %.2f -> %.2f\n", first.mean_return,
-              last.mean_return, static_cast<unsigned long long>(last.steps), first.goal_rate, last.goal_rate);
+  std::printf("mean return %.2f -> %.2f over %llu steps, goal rate %.2f -> %.2f\n",
+              first.mean_return, last.mean_return, static_cast<unsigned long long>(last.steps),
+              first.goal_rate, last.goal_rate);
   EXPECT_GT(last.mean_return, first.mean_return + 5);
 }
 

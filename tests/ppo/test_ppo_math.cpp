@@ -24,12 +24,13 @@ struct Coefs {
 };
 
 // The full PPO loss (policy + entropy + value) and, when asked, its gradient per network.
-double full_loss(Mlp<double>& pi, Mlp<double>& vf, const Batch& b, const Coefs& k, std::vector<double>* g_pi,
-                 std::vector<double>* g_vf) {
+double full_loss(Mlp<double>& pi, Mlp<double>& vf, const Batch& b, const Coefs& k,
+                 std::vector<double>* g_pi, std::vector<double>* g_vf) {
   const double* z = pi.forward(b.obs.data(), b.n);
   std::vector<double> dz(static_cast<std::size_t>(pi.outputs()) * b.n);
-  const PolicyLossStats s = policy_loss(z, pi.outputs(), b.n, b.actions.data(), b.old_log_prob.data(),
-                                        b.advantages.data(), k.clip, k.ent, dz.data());
+  const PolicyLossStats s =
+      policy_loss(z, pi.outputs(), b.n, b.actions.data(), b.old_log_prob.data(),
+                  b.advantages.data(), k.clip, k.ent, dz.data());
   const double* v = vf.forward(b.obs.data(), b.n);
   std::vector<double> dv(static_cast<std::size_t>(b.n));
   const double mse = value_loss(v, b.returns.data(), b.n, k.vf, dv.data());
@@ -52,7 +53,8 @@ Batch random_batch(Mlp<double>& pi, Mlp<double>& vf, int n, Rng& rng, double cli
   for (auto* net : {&pi, &vf})
     for (int l = 0; l < net->layers(); ++l) {  // O(1) activations at any width
       const double s = 1.5 / std::sqrt(net->sizes()[l]);
-      for (std::size_t i = net->weight_offset(l); i < net->bias_offset(l) + net->sizes()[l + 1]; ++i)
+      for (std::size_t i = net->weight_offset(l); i < net->bias_offset(l) + net->sizes()[l + 1];
+           ++i)
         net->parameters()[i] = rng.uniform(-s, s);
     }
   b.obs.resize(static_cast<std::size_t>(pi.inputs()) * n);
@@ -64,7 +66,8 @@ Batch random_batch(Mlp<double>& pi, Mlp<double>& vf, int n, Rng& rng, double cli
     const int a = static_cast<int>(rng.below(static_cast<std::uint64_t>(pi.outputs())));
     double shift;
     do shift = rng.uniform(-0.5, 0.5);
-    while (std::abs(std::exp(shift) - (1 - clip)) < 0.02 || std::abs(std::exp(shift) - (1 + clip)) < 0.02);
+    while (std::abs(std::exp(shift) - (1 - clip)) < 0.02 ||
+           std::abs(std::exp(shift) - (1 + clip)) < 0.02);
     b.actions.push_back(a);
     b.old_log_prob.push_back(lp[a] - shift);  // ratio = exp(shift)
     b.advantages.push_back(rng.uniform(-2, 2));
@@ -74,8 +77,8 @@ Batch random_batch(Mlp<double>& pi, Mlp<double>& vf, int n, Rng& rng, double cli
 }
 
 // Checks every `stride`-th parameter of both networks.
-void expect_gradients_match(Activation activation, std::vector<int> pi_sizes, std::vector<int> vf_sizes, Coefs k,
-                            std::size_t stride = 1) {
+void expect_gradients_match(Activation activation, std::vector<int> pi_sizes,
+                            std::vector<int> vf_sizes, Coefs k, std::size_t stride = 1) {
   Rng rng(42);
   Mlp<double> pi(pi_sizes, activation), vf(vf_sizes, activation);
   const Batch b = random_batch(pi, vf, 9, rng, k.clip);
@@ -143,7 +146,8 @@ TEST(PpoLoss, ClippedSurrogateByHand) {
   const double l = std::log(0.5);
   const std::vector<double> old{l - std::log(1.5), l - std::log(0.5)}, adv{2.0, 1.0};
   std::vector<double> g(4);
-  const PolicyLossStats s = policy_loss(z.data(), 2, 2, a.data(), old.data(), adv.data(), 0.2, 0.0, g.data());
+  const PolicyLossStats s =
+      policy_loss(z.data(), 2, 2, a.data(), old.data(), adv.data(), 0.2, 0.0, g.data());
   EXPECT_NEAR(s.loss, -(2.0 * 1.2 + 1.0 * 0.5) / 2, 1e-12);
   EXPECT_NEAR(s.clip_fraction, 1.0, 1e-12);
   // Sample 0 is on the flat clipped branch; sample 1: dL/dz = -A r (onehot - p) / n.
@@ -200,7 +204,7 @@ TEST(PpoOptimizer, GlobalNormClipping) {
   scale(a.data(), 1, coef);
   scale(b.data(), 1, coef);
   EXPECT_NEAR(std::hypot(a[0], b[0]), 0.5, 1e-6);
-  EXPECT_NEAR(a[0] / b[0], 0.75, 1e-15);  // the direction is kept
+  EXPECT_NEAR(a[0] / b[0], 0.75, 1e-15);        // the direction is kept
   EXPECT_EQ(clip_coefficient(0.09, 0.5), 1.0);  // norm 0.3 < 0.5: untouched
 }
 
@@ -211,7 +215,8 @@ TEST(PpoGae, HandComputedWithTruncationAndTermination) {
   const std::vector<std::uint8_t> done{0, 1, 0, 0, 0, 1};
   const std::vector<double> last{2.0, 10.0};
   std::vector<double> adv(6), ret(6);
-  compute_gae({2, 3, rewards.data(), values.data(), done.data(), last.data()}, 0.9, 0.8, adv.data(), ret.data());
+  compute_gae({2, 3, rewards.data(), values.data(), done.data(), last.data()}, 0.9, 0.8, adv.data(),
+              ret.data());
   const std::vector<double> expected{2.12, 1.0, 3.3, 1.50848, 3.234, 3.7};
   for (int i = 0; i < 6; ++i) {
     EXPECT_NEAR(adv[i], expected[i], 1e-12) << i;
@@ -223,14 +228,17 @@ TEST(PpoGae, HandComputedWithTruncationAndTermination) {
 void expect_orthogonal(const Mlp<float>& net, int layer, double gain) {
   const int in = net.sizes()[layer], out = net.sizes()[layer + 1];
   const float* w = net.parameters() + net.weight_offset(layer);
-  auto at = [&](int r, int c) { return static_cast<double>(w[static_cast<std::size_t>(c) * out + r]); };
+  auto at = [&](int r, int c) {
+    return static_cast<double>(w[static_cast<std::size_t>(c) * out + r]);
+  };
   const bool rows = out <= in;
   const int k = rows ? out : in, len = rows ? in : out;
   for (int i = 0; i < k; ++i)
     for (int j = 0; j < k; ++j) {
       double dot = 0;
       for (int t = 0; t < len; ++t) dot += rows ? at(i, t) * at(j, t) : at(t, i) * at(t, j);
-      EXPECT_NEAR(dot, i == j ? gain * gain : 0.0, 1e-5 * gain * gain + 1e-7) << "layer " << layer << " " << i << "," << j;
+      EXPECT_NEAR(dot, i == j ? gain * gain : 0.0, 1e-5 * gain * gain + 1e-7)
+          << "layer " << layer << " " << i << "," << j;
     }
   for (int r = 0; r < out; ++r) EXPECT_EQ(net.parameters()[net.bias_offset(layer) + r], 0.0f);
 }
@@ -257,7 +265,8 @@ TEST(PpoMlp, ForwardMatchesByHandAndCountsMultiplyAdds) {
   const std::vector<double> x2{3.0, 1.0};
   EXPECT_DOUBLE_EQ(net.forward(x2.data(), 1)[0], 9.25);
   EXPECT_EQ(net.multiply_adds(), 6u);
-  EXPECT_EQ(Mlp<float>({72, 64, 64, 40}, Activation::Relu).multiply_adds(), 72u * 64 + 64 * 64 + 64 * 40);
+  EXPECT_EQ(Mlp<float>({72, 64, 64, 40}, Activation::Relu).multiply_adds(),
+            72u * 64 + 64 * 64 + 64 * 40);
 }
 
 }  // namespace

@@ -40,7 +40,8 @@ TEST(PpoConfig, DefaultsAreSb3s) {
 }
 
 TEST(PpoConfig, ShippedExampleIsTheDefaults) {
-  const PpoConfig c = load_ppo_config(std::filesystem::path(TPGX_SOURCE_DIR) / "examples/ppo/sb3_defaults.json");
+  const PpoConfig c =
+      load_ppo_config(std::filesystem::path(TPGX_SOURCE_DIR) / "examples/ppo/sb3_defaults.json");
   EXPECT_EQ(c, PpoConfig{});
 }
 
@@ -56,16 +57,23 @@ TEST(PpoConfig, RoundTripsEveryField) {
 
 TEST(PpoConfig, ErrorsNameFileAndField) {
   EXPECT_EQ(config_error({{"gama", 0.9}}), "ppo.json: field 'gama': unknown key");
-  EXPECT_NE(config_error({{"gamma", 1.5}}).find("ppo.json: field 'gamma': value 1.5 is outside"), std::string::npos);
-  EXPECT_NE(config_error({{"n_steps", "2048"}}).find("field 'n_steps': expected an integer"), std::string::npos);
+  EXPECT_NE(config_error({{"gamma", 1.5}}).find("ppo.json: field 'gamma': value 1.5 is outside"),
+            std::string::npos);
+  EXPECT_NE(config_error({{"n_steps", "2048"}}).find("field 'n_steps': expected an integer"),
+            std::string::npos);
   EXPECT_NE(config_error({{"version", 2}}).find("field 'version'"), std::string::npos);
-  EXPECT_NE(config_error({{"activation", "gelu"}}).find("field 'activation': 'gelu' is not one of 'relu', 'tanh'"),
+  EXPECT_NE(config_error({{"activation", "gelu"}})
+                .find("field 'activation': 'gelu' is not one of 'relu', 'tanh'"),
             std::string::npos);
   EXPECT_NE(config_error({{"observation", "feet"}}).find("field 'observation'"), std::string::npos);
-  EXPECT_NE(config_error({{"net_arch", {{"pi", {64, 0}}}}}).find("field 'net_arch.pi': layer width 0"), std::string::npos);
-  EXPECT_NE(config_error({{"net_arch", {{"qf", {64}}}}}).find("field 'net_arch.qf': unknown key"), std::string::npos);
-  EXPECT_NE(config_error({{"n_envs", 1}, {"n_steps", 8}, {"batch_size", 64}}).find("field 'batch_size'"),
+  EXPECT_NE(
+      config_error({{"net_arch", {{"pi", {64, 0}}}}}).find("field 'net_arch.pi': layer width 0"),
+      std::string::npos);
+  EXPECT_NE(config_error({{"net_arch", {{"qf", {64}}}}}).find("field 'net_arch.qf': unknown key"),
             std::string::npos);
+  EXPECT_NE(
+      config_error({{"n_envs", 1}, {"n_steps", 8}, {"batch_size", 64}}).find("field 'batch_size'"),
+      std::string::npos);
   EXPECT_NE(config_error({{"n_epochs", 0}}).find("field 'n_epochs'"), std::string::npos);
 }
 
@@ -77,7 +85,8 @@ TEST(PpoModel, FileRoundTripIsExact) {
   // Arbitrary float bit patterns, not only the initial ones.
   Rng rng(3);
   for (std::size_t i = 0; i < m.policy.parameter_count(); ++i)
-    m.policy.parameters()[i] = static_cast<float>(rng.uniform(-3, 3) * std::pow(10.0, rng.uniform(-8, 2)));
+    m.policy.parameters()[i] =
+        static_cast<float>(rng.uniform(-3, 3) * std::pow(10.0, rng.uniform(-8, 2)));
   save_model(m, dir / "a.json");
   const PpoModel back = load_model(dir / "a.json");
   ASSERT_EQ(back.policy.parameter_count(), m.policy.parameter_count());
@@ -110,19 +119,23 @@ TEST(PpoModel, LoaderErrorsAreClear) {
   };
   nlohmann::json j = good;
   j["format"] = "tpg-explain-agent";
-  EXPECT_NE(error(j).find("m.json: field 'format': expected \"tpg-explain-ppo-model\""), std::string::npos);
+  EXPECT_NE(error(j).find("m.json: field 'format': expected \"tpg-explain-ppo-model\""),
+            std::string::npos);
   j = good;
   j["version"] = 9;
   EXPECT_NE(error(j).find("field 'version': version 9 is not supported"), std::string::npos);
   j = good;
   j["network"]["policy"]["layers"][1]["weights"][3].erase(0);
-  EXPECT_NE(error(j).find("field 'network.policy.layers[1].weights[3]': expected 64 numbers"), std::string::npos);
+  EXPECT_NE(error(j).find("field 'network.policy.layers[1].weights[3]': expected 64 numbers"),
+            std::string::npos);
   j = good;
   j["network"]["value"]["layers"][2]["bias"][0] = "x";
-  EXPECT_NE(error(j).find("field 'network.value.layers[2].bias': expected a number"), std::string::npos);
+  EXPECT_NE(error(j).find("field 'network.value.layers[2].bias': expected a number"),
+            std::string::npos);
   j = good;
   j["config"]["net_arch"]["pi"] = {32, 32};
-  EXPECT_NE(error(j).find("field 'network.policy.sizes': expected [72,32,32,40]"), std::string::npos);
+  EXPECT_NE(error(j).find("field 'network.policy.sizes': expected [72,32,32,40]"),
+            std::string::npos);
   j = good;
   j["provenance"].erase("seed");
   EXPECT_NE(error(j).find("field 'provenance.seed': missing"), std::string::npos);

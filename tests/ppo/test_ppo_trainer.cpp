@@ -21,7 +21,9 @@ TEST(PpoTrainer, SameSeedSameModelBytes) {
   EXPECT_NE(a, model_after(2, 2, 10));
 }
 
-TEST(PpoTrainer, ThreadCountDoesNotChangeTheRun) { EXPECT_EQ(model_after(2, 1), model_after(2, 2)); }
+TEST(PpoTrainer, ThreadCountDoesNotChangeTheRun) {
+  EXPECT_EQ(model_after(2, 1), model_after(2, 2));
+}
 
 TEST(PpoTrainer, ResumeFromCheckpointEqualsAnUninterruptedRun) {
   const auto dir = testing::scratch_dir();
@@ -57,7 +59,8 @@ TEST(PpoTrainer, CheckpointOfAnotherRunIsRefused) {
 
 TEST(PpoTrainer, ReportCountsStepsAndEpisodes) {
   PpoConfig c = testing::tiny_config();
-  c.n_steps = 1300;  // a fresh policy rarely collides: most first episodes run to the 1200-step limit
+  c.n_steps =
+      1300;  // a fresh policy rarely collides: most first episodes run to the 1200-step limit
   PpoTrainer t({c, testing::static50(), 4, 2});
   const UpdateReport r = t.run_update();
   EXPECT_EQ(r.update, 1);

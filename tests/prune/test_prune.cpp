@@ -91,7 +91,8 @@ TEST(PruneExact, DecidesExactlyLikeTheOriginal) {
   for (const tpg::Agent& a : test_agents()) {
     const PruneResult r = prune_exact(a);
     ASSERT_EQ(r.agent.roots.size(), a.roots.size());
-    if (measure(r.agent).edges < measure(a).edges || measure(r.agent).lines < measure(a).lines) ++removed_something;
+    if (measure(r.agent).edges < measure(a).edges || measure(r.agent).lines < measure(a).lines)
+      ++removed_something;
     const tpg::CompiledAgent ca = tpg::compile_agent(a), cb = tpg::compile_agent(r.agent);
     tpg::DecisionState sa(ca), sb(cb);
     for (const auto& o : box_observations(a.observation_size, 400, 5))

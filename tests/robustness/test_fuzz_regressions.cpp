@@ -43,7 +43,8 @@ int replay(const fs::path& root) {
     const std::string target = target_dir.path().filename().string();
     const auto it = targets().find(target);
     if (it == targets().end()) {
-      if (target == "trace_json" || target.starts_with("ppo_")) continue;  // layer left out of this build
+      if (target == "trace_json" || target.starts_with("ppo_"))
+        continue;  // layer left out of this build
       ADD_FAILURE() << target_dir.path() << ": no fuzz target of that name";
       continue;
     }

@@ -56,19 +56,31 @@ TEST(AgentFile, DamageIsReportedNotCrashed) {
     d.erase("content_hash");
     return error_of(d);
   };
-  EXPECT_NE(with([](auto& d) { d["version"] = 7; }).find("unsupported version 7"), std::string::npos);
-  EXPECT_NE(with([](auto& d) { d["teams"][0]["edges"][0]["to"] = {{"team", 999}}; }).find("team 999 does not exist"),
+  EXPECT_NE(with([](auto& d) { d["version"] = 7; }).find("unsupported version 7"),
             std::string::npos);
-  EXPECT_NE(with([](auto& d) { d["teams"][0]["edges"][0]["program"] = 5000; }).find("program 5000 does not exist"),
+  EXPECT_NE(with([](auto& d) {
+              d["teams"][0]["edges"][0]["to"] = {{"team", 999}};
+            }).find("team 999 does not exist"),
             std::string::npos);
-  EXPECT_NE(with([](auto& d) { d["programs"][0]["lines"][0] = {1, 0, 2, 3}; }).find("programs[0].lines[0]"),
+  EXPECT_NE(with([](auto& d) {
+              d["teams"][0]["edges"][0]["program"] = 5000;
+            }).find("program 5000 does not exist"),
             std::string::npos);
-  EXPECT_NE(with([](auto& d) { d["observation_size"] = "72"; }).find("observation_size"), std::string::npos);
-  EXPECT_NE(with([](auto& d) { d["programs"][0]["lines"][0][1] = 40; }).find("destination register 40"),
+  EXPECT_NE(with([](auto& d) {
+              d["programs"][0]["lines"][0] = {1, 0, 2, 3};
+            }).find("programs[0].lines[0]"),
             std::string::npos);
-  EXPECT_NE(with([](auto& d) { d["instruction_set"][0] = "teleport"; }).find("unknown instruction 'teleport'"),
+  EXPECT_NE(with([](auto& d) { d["observation_size"] = "72"; }).find("observation_size"),
             std::string::npos);
-  EXPECT_NE(with([](auto& d) { d["surprise"] = 1; }).find("'surprise': unknown key"), std::string::npos);
+  EXPECT_NE(
+      with([](auto& d) { d["programs"][0]["lines"][0][1] = 40; }).find("destination register 40"),
+      std::string::npos);
+  EXPECT_NE(with([](auto& d) {
+              d["instruction_set"][0] = "teleport";
+            }).find("unknown instruction 'teleport'"),
+            std::string::npos);
+  EXPECT_NE(with([](auto& d) { d["surprise"] = 1; }).find("'surprise': unknown key"),
+            std::string::npos);
   // A cycle: team 0 -> team 1 -> team 0.
   EXPECT_NE(with([](auto& d) {
               d["teams"][0]["edges"][0]["to"] = {{"team", 1}};

@@ -41,8 +41,8 @@ Agent two_level_agent() {
   // team 1: program 2 -> action 2, program 3 (NaN) -> action 3, program 0 (shared) -> action 1
   a.teams.resize(2);
   a.teams[0].edges = {{0, {VertexRef::kTeam, 1}}, {1, {VertexRef::kAction, 0}}};
-  a.teams[1].edges = {{2, {VertexRef::kAction, 2}}, {3, {VertexRef::kAction, 3}},
-                      {0, {VertexRef::kAction, 1}}};
+  a.teams[1].edges = {
+      {2, {VertexRef::kAction, 2}}, {3, {VertexRef::kAction, 3}}, {0, {VertexRef::kAction, 1}}};
   a.roots = compute_roots(a);
   validate_agent(a);
   return a;
@@ -75,7 +75,7 @@ TEST(Decision, TiesGoToTheLastEdge) {
   const Agent a = two_level_agent();
   const CompiledAgent c = compile_agent(a);
   DecisionState s(c);
-  const double tie[4] = {0.5, 0.5, 0.5, 0.0};  // root tie -> action 0 (last); 
+  const double tie[4] = {0.5, 0.5, 0.5, 0.0};  // root tie -> action 0 (last);
   EXPECT_EQ(decide(c, s, a.roots[0], tie).action_id, 0);
   const double inner_tie[4] = {0.7, 0.2, 0.7, 0.0};  // team 1: program 2 and 0 tie at 0.7 -> last
   EXPECT_EQ(decide(c, s, a.roots[0], inner_tie).action_id, 1);
@@ -112,10 +112,10 @@ TEST(ProgramAnalysis, IntronsAndReadSets) {
   Program p;
   p.constants.assign(5, 0.0);
   p.lines = {
-      {1, 3, {{kObservation, 10}, {kObservation, 11}}},  // r3 = o10 + o11   (effective)
-      {1, 4, {{kObservation, 20}, {kObservation, 21}}},  // r4 = ...          (intron: r4 unused)
-      {5, 1, {{kRegisters, 3}, {kObservation, 30}}},     // r1 = exp(r3), o30 unread (unary)
-      {2, 0, {{kRegisters, 1}, {kObservation, 72 + 5}}}, // r0 = r1 * o5 (location mod 72)
+      {1, 3, {{kObservation, 10}, {kObservation, 11}}},   // r3 = o10 + o11   (effective)
+      {1, 4, {{kObservation, 20}, {kObservation, 21}}},   // r4 = ...          (intron: r4 unused)
+      {5, 1, {{kRegisters, 3}, {kObservation, 30}}},      // r1 = exp(r3), o30 unread (unary)
+      {2, 0, {{kRegisters, 1}, {kObservation, 72 + 5}}},  // r0 = r1 * o5 (location mod 72)
   };
   const ProgramAnalysis an = analyse_program(a, p);
   EXPECT_EQ(an.effective_count, 3);
@@ -141,9 +141,12 @@ double reference_result(const Agent& a, const Program& p, const std::vector<doub
   const std::vector<Opcode> ops = instruction_opcodes(a);
   auto value = [&](const Operand& o) {
     switch (o.source) {
-      case kRegisters: return reg[o.location % reg.size()];
-      case kConstants: return p.constants[o.location % p.constants.size()];
-      default: return obs[o.location % obs.size()];
+      case kRegisters:
+        return reg[o.location % reg.size()];
+      case kConstants:
+        return p.constants[o.location % p.constants.size()];
+      default:
+        return obs[o.location % obs.size()];
     }
   };
   for (const Line& l : p.lines) {
@@ -175,8 +178,11 @@ TEST(Interpreter, ForwardingAndFusedPairsMatchTheLineByLineReference) {
       // Few registers, so that lines read what the previous one wrote.
       line.destination = static_cast<std::uint8_t>(rng.below(3));
       for (Operand& o : line.operands) {
-        const auto source = static_cast<std::uint8_t>(rng.below(4) == 0 ? kObservation : rng.below(4) == 0 ? kConstants : kRegisters);
-        o = {source, static_cast<std::uint16_t>(source == kRegisters ? rng.below(3) : rng.below(100))};
+        const auto source = static_cast<std::uint8_t>(rng.below(4) == 0   ? kObservation
+                                                      : rng.below(4) == 0 ? kConstants
+                                                                          : kRegisters);
+        o = {source,
+             static_cast<std::uint16_t>(source == kRegisters ? rng.below(3) : rng.below(100))};
       }
       prog.lines.push_back(line);
     }
@@ -201,7 +207,8 @@ TEST(Interpreter, ForwardingAndFusedPairsMatchTheLineByLineReference) {
       for (std::uint32_t r = 0; r < c.nb_registers; ++r) memory[r] = 1e9 + r;
       const double got = run_program(c, c.programs[p], memory.data(), obs.data());
       const double want = reference_result(a, a.programs[p], obs);
-      ASSERT_TRUE(same_value(got, want)) << "program " << p << " trial " << trial << ": " << got << " vs " << want;
+      ASSERT_TRUE(same_value(got, want))
+          << "program " << p << " trial " << trial << ": " << got << " vs " << want;
     }
   }
 }

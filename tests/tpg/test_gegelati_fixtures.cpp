@@ -1,5 +1,6 @@
 // GEGELATI compatibility: importing GEGELATI's .dot files and deciding on its observations gives
-// exactly GEGELATI's recorded decisions, and every program's raw result equals its bid, bit for bit.
+// exactly GEGELATI's recorded decisions, and every program's raw result equals its bid, bit for
+// bit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -39,9 +40,9 @@ void check_expected(const std::string& name) {
     const Decision d = decide(compiled, state, agent.roots.at(root), obs.row(o));
     if (d.action_id != action || d.path_length != length) {
       if (++mismatches <= 5)
-        ADD_FAILURE() << name << ": root " << root << " obs " << o << ": got action "
-                      << d.action_id << " length " << d.path_length << ", GEGELATI " << action
-                      << " length " << length;
+        ADD_FAILURE() << name << ": root " << root << " obs " << o << ": got action " << d.action_id
+                      << " length " << d.path_length << ", GEGELATI " << action << " length "
+                      << length;
     }
   }
   EXPECT_EQ(mismatches, 0u) << name;
@@ -63,7 +64,10 @@ TEST(GegelatiFixtures, InitGraphDecisionsMatch) {
 TEST(GegelatiFixtures, ImportedSizesMatchTheReadme) {
   TPGX_REQUIRE_GEGELATI_FIXTURES();
   const auto dir = gegelati_fixture_dir();
-  struct Expect { const char* name; std::size_t roots, teams, actions, edges, programs; };
+  struct Expect {
+    const char* name;
+    std::size_t roots, teams, actions, edges, programs;
+  };
   for (const Expect& e : {Expect{"full", 56, 42, 40, 194, 97}, Expect{"best", 1, 2, 7, 10, 10},
                           Expect{"init", 50, 50, 40, 126, 100}}) {
     const Agent a = import_gegelati_dot(dir / (std::string("gegelati_") + e.name + ".dot"));
@@ -95,9 +99,12 @@ double run_all_lines(const Agent& a, const Program& p, const double* obs) {
   const auto ops = instruction_opcodes(a);
   auto read = [&](const Operand& o) {
     switch (o.source) {
-      case kRegisters: return reg[o.location % a.nb_registers];
-      case kConstants: return p.constants[o.location % a.nb_constants];
-      default: return obs[o.location % a.observation_size];
+      case kRegisters:
+        return reg[o.location % a.nb_registers];
+      case kConstants:
+        return p.constants[o.location % a.nb_constants];
+      default:
+        return obs[o.location % a.observation_size];
     }
   };
   for (const Line& l : p.lines) {
@@ -141,10 +148,11 @@ TEST(GegelatiFixtures, BestProgramBidsAreBitExact) {
   for (const auto& row : rows) {
     const std::size_t k = std::stoul(row[0]), o = std::stoul(row[1]);
     const double expected = std::strtod(row[2].c_str(), nullptr);
-    const double engine = run_program(compiled, compiled.programs[order[k]], memory.data(), obs.row(o));
+    const double engine =
+        run_program(compiled, compiled.programs[order[k]], memory.data(), obs.row(o));
     const double reference = run_all_lines(agent, agent.programs[order[k]], obs.row(o));
-    ASSERT_TRUE(same_bits(engine, expected)) << "program " << k << " obs " << o << ": " << engine
-                                             << " vs " << expected;
+    ASSERT_TRUE(same_bits(engine, expected))
+        << "program " << k << " obs " << o << ": " << engine << " vs " << expected;
     ASSERT_TRUE(same_bits(reference, expected)) << "program " << k << " obs " << o;
   }
 }

@@ -17,7 +17,8 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(Params, StudyBestSettingLoads) {
-  const TrainParams p = load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
+  const TrainParams p =
+      load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
   EXPECT_EQ(p.tpg.nbRoots, 288);
   EXPECT_EQ(p.nbGenerations, 250);
   EXPECT_EQ(p.maxNbActionsPerEval, 1200);
@@ -42,10 +43,13 @@ TEST(Params, DefaultsAreGegelatis) {
 
 TEST(Params, ErrorsNameTheKey) {
   EXPECT_NE(error_of(R"({"nbRoot": 3})").find("'nbRoot': unknown key"), std::string::npos);
-  EXPECT_NE(error_of(R"({"mutation": {"tpg": {"pEdgeAdition": 0.5}}})").find("'mutation.tpg.pEdgeAdition'"),
+  EXPECT_NE(error_of(R"({"mutation": {"tpg": {"pEdgeAdition": 0.5}}})")
+                .find("'mutation.tpg.pEdgeAdition'"),
             std::string::npos);
-  EXPECT_NE(error_of(R"({"nbRegisters": "16"})").find("'nbRegisters': expected an integer"), std::string::npos);
-  EXPECT_NE(error_of(R"({"mutation": {"prog": {"pAdd": 1.5}}})").find("'mutation.prog.pAdd'"), std::string::npos);
+  EXPECT_NE(error_of(R"({"nbRegisters": "16"})").find("'nbRegisters': expected an integer"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"mutation": {"prog": {"pAdd": 1.5}}})").find("'mutation.prog.pAdd'"),
+            std::string::npos);
   EXPECT_NE(error_of(R"({"archiveSize": 10,})").find("not valid JSON"), std::string::npos);
   EXPECT_EQ(error_of("// comment\n{\"nbRegisters\": 4 /* inline */}"), "");
 }

@@ -22,7 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 
 tpg::TrainParams tiny_params() {
-  tpg::TrainParams p = tpg::load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
+  tpg::TrainParams p =
+      tpg::load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
   p.tpg.nbRoots = 40;
   p.nbIterationsPerPolicyEvaluation = 2;
   p.maxNbActionsPerEval = 300;
@@ -91,15 +92,16 @@ TEST(Training, CheckpointResumeGivesTheSameAgent) {
 // records where it came from, and is as deterministic and resumable as any run.
 tpg::TrainerSetup tiny_setup_on(const std::string& env_name, std::uint64_t seed) {
   tpg::TrainerSetup s = tiny_setup(1, seed);
-  const forest::ForestConfig env =
-      forest::load_forest_config(std::string(TPGX_SOURCE_DIR) + "/examples/envs/" + env_name + ".json");
+  const forest::ForestConfig env = forest::load_forest_config(
+      std::string(TPGX_SOURCE_DIR) + "/examples/envs/" + env_name + ".json");
   s.make_environment = train::forest_environment_factory(env);
   s.environment_description = forest::forest_config_to_json(env);
   return s;
 }
 
 TEST(Training, CurriculumStartsFromAnotherRunsPopulation) {
-  const fs::path dir = fs::temp_directory_path() / ("tpgx_curriculum_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("tpgx_curriculum_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   {
     tpg::Trainer t(tiny_setup(2));
@@ -178,8 +180,9 @@ TEST(Training, KilledProcessResumesToTheSameAgent) {
   p.nbGenerations = 12;
   write_file_atomic(dir / "params.json", tpg::train_params_to_json(p).dump());
   const std::string env = std::string(TPGX_SOURCE_DIR) + "/examples/envs/static50.json";
-  const std::vector<std::string> base = {"train", "--env", env, "--params", (dir / "params.json").string(),
-                                         "--seed", "5", "--threads", "2"};
+  const std::vector<std::string> base = {
+      "train",  "--env", env,         "--params", (dir / "params.json").string(),
+      "--seed", "5",     "--threads", "2"};
   auto with = [&](std::vector<std::string> extra) {
     std::vector<std::string> a = base;
     a.insert(a.end(), extra.begin(), extra.end());
@@ -191,7 +194,8 @@ TEST(Training, KilledProcessResumesToTheSameAgent) {
   const fs::path ck = dir / "ck";
   for (int round = 0; round < 3; ++round) {
     pid_t pid = 0;
-    run_cli(with({"-o", (dir / "resumed.json").string(), "--checkpoint", ck.string(), "--resume"}), false, &pid);
+    run_cli(with({"-o", (dir / "resumed.json").string(), "--checkpoint", ck.string(), "--resume"}),
+            false, &pid);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (!fs::exists(ck / "checkpoint.cbor") && std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -200,7 +204,10 @@ TEST(Training, KilledProcessResumesToTheSameAgent) {
     int status = 0;
     ::waitpid(pid, &status, 0);
   }
-  ASSERT_EQ(run_cli(with({"-o", (dir / "resumed.json").string(), "--checkpoint", ck.string(), "--resume"}), true), 0);
+  ASSERT_EQ(run_cli(with({"-o", (dir / "resumed.json").string(), "--checkpoint", ck.string(),
+                          "--resume"}),
+                    true),
+            0);
   EXPECT_EQ(read_file(dir / "straight.json"), read_file(dir / "resumed.json"));
   // No temporary file is left behind in the checkpoint folder.
   for (const auto& entry : fs::directory_iterator(ck))

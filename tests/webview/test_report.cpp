@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <string>
 
-#include "tests/common/fixtures.hpp"
 #include "core/forest/config.hpp"
 #include "core/tpg/gegelati_dot.hpp"
 #include "core/util/atomic_file.hpp"
@@ -15,6 +14,7 @@
 #include "explain/json_values.hpp"
 #include "explain/synthetic_agent.hpp"
 #include "explain/trace.hpp"
+#include "tests/common/fixtures.hpp"
 #include "webview/report.hpp"
 #include "webview/report_data.hpp"
 #include "webview/report_page.hpp"
@@ -27,7 +27,8 @@ using nlohmann::json;
 const std::string kHostile = "</script><img src=x onerror=alert(1)>";
 
 forest::ForestConfig static50() {
-  return forest::load_forest_config(std::filesystem::path(TPGX_SOURCE_DIR) / "examples/envs/static50.json");
+  return forest::load_forest_config(std::filesystem::path(TPGX_SOURCE_DIR) /
+                                    "examples/envs/static50.json");
 }
 
 // The data embedded in an index.html, parsed back.
@@ -99,7 +100,8 @@ void expect_data_matches_trace(const json& data, const explain::EpisodeTrace& tr
       for (std::size_t e = 0; e < edges.size(); ++e) {
         ASSERT_EQ(visit[3][e][0], edges[e].program);
         ASSERT_TRUE(same_double(visit[3][e][1], edges[e].raw_bid)) << "step " << k << " edge " << e;
-        ASSERT_TRUE(same_double(visit[3][e][2], edges[e].ranked_bid)) << "step " << k << " edge " << e;
+        ASSERT_TRUE(same_double(visit[3][e][2], edges[e].ranked_bid))
+            << "step " << k << " edge " << e;
       }
     }
     const auto beams = trace.read_beams(k);
@@ -146,14 +148,16 @@ TEST(BuildReport, HostileStringsNeverAppearAsMarkup) {
   const webview::ReportFiles report = webview::build_report(agent, static50(), options);
   const std::string& html = file_of(report, "index.html");
   EXPECT_EQ(html.find("<img src=x"), std::string::npos);
-  EXPECT_EQ(file_of(report, "graph.svg").find("<img"), std::string::npos);  // Graphviz escapes labels
+  EXPECT_EQ(file_of(report, "graph.svg").find("<img"),
+            std::string::npos);  // Graphviz escapes labels
   const json data = embedded_data(html);
   EXPECT_EQ(data["summary"]["provenance"]["source"], kHostile);
   EXPECT_EQ(data["actions"][0][1], kHostile);
 }
 
 TEST(WriteReport, WritesTheWholeDirectoryAndReplacesIt) {
-  const auto dir = std::filesystem::temp_directory_path() / ("tpgx-webview-test-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("tpgx-webview-test-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   write_file_atomic(dir / "stale.txt", "old");
@@ -174,12 +178,14 @@ TEST(WriteReport, WritesTheWholeDirectoryAndReplacesIt) {
 TEST(BuildReport, RejectsAnUnknownRoot) {
   webview::ReportOptions options;
   options.root = 99;
-  EXPECT_THROW(webview::build_report(explain::make_random_agent(3), static50(), options), ConfigError);
+  EXPECT_THROW(webview::build_report(explain::make_random_agent(3), static50(), options),
+               ConfigError);
 }
 
 TEST(BuildReport, GegelatiFixtureAgent) {
   TPGX_REQUIRE_GEGELATI_FIXTURES();
-  const tpg::Agent agent = tpg::import_gegelati_dot(tpgx::testing::gegelati_fixture_dir() / "gegelati_best.dot");
+  const tpg::Agent agent =
+      tpg::import_gegelati_dot(tpgx::testing::gegelati_fixture_dir() / "gegelati_best.dot");
   webview::ReportOptions options;
   options.seed = 1;
   const webview::ReportFiles report = webview::build_report(agent, static50(), options);

@@ -22,7 +22,8 @@ std::vector<double> program_bids(const Agent& shape, const Program& program,
   std::vector<double> memory = make_memory(c);
   std::vector<double> bids;
   bids.reserve(observations.size());
-  for (const auto& obs : observations) bids.push_back(run_program(c, c.programs[0], memory.data(), obs.data()));
+  for (const auto& obs : observations)
+    bids.push_back(run_program(c, c.programs[0], memory.data(), obs.data()));
   return bids;
 }
 

@@ -9,7 +9,8 @@ namespace tpgx::tpg {
 
 int TrainParams::initial_roots(int nb_actions) const {
   if (tpg.initNbRoots > 0) return tpg.initNbRoots;
-  return std::max(static_cast<int>(std::floor((1.0 - ratioDeletedRoots) * tpg.nbRoots)), nb_actions);
+  return std::max(static_cast<int>(std::floor((1.0 - ratioDeletedRoots) * tpg.nbRoots)),
+                  nb_actions);
 }
 
 TrainParams train_params_from_json(const nlohmann::json& doc, const std::string& origin) {
@@ -58,7 +59,8 @@ TrainParams train_params_from_json(const nlohmann::json& doc, const std::string&
   if (p.prog.minConstValue > p.prog.maxConstValue)
     throw ConfigError(origin + ": field 'mutation.prog.minConstValue': greater than maxConstValue");
   if (p.tpg.maxInitOutgoingEdges > p.tpg.maxOutgoingEdges)
-    throw ConfigError(origin + ": field 'mutation.tpg.maxInitOutgoingEdges': greater than maxOutgoingEdges");
+    throw ConfigError(origin +
+                      ": field 'mutation.tpg.maxInitOutgoingEdges': greater than maxOutgoingEdges");
   return p;
 }
 

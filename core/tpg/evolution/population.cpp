@@ -89,7 +89,9 @@ nlohmann::json Population::to_json() const {
   copy.roots = compute_roots(copy);
   nlohmann::json records = nlohmann::json::array();
   for (const TeamRecord& r : teams) records.push_back({r.uid, r.score_sum, r.evaluations});
-  return {{"graph", agent_to_json(copy)}, {"teams", records}, {"program_uids", program_uids},
+  return {{"graph", agent_to_json(copy)},
+          {"teams", records},
+          {"program_uids", program_uids},
           {"next_uid", next_uid}};
 }
 
@@ -111,17 +113,22 @@ Population initial_population(const TrainParams& params, const std::vector<std::
   pop.graph.nb_constants = params.nbProgramConstant;
   pop.graph.observation_size = observation_size;
   const int nb_actions = static_cast<int>(labels.size());
-  for (int a = 0; a < nb_actions; ++a) pop.graph.actions.push_back({a, labels[static_cast<std::size_t>(a)]});
+  for (int a = 0; a < nb_actions; ++a)
+    pop.graph.actions.push_back({a, labels[static_cast<std::size_t>(a)]});
   const ProgramShape shape = pop.shape();
   const int nb_teams = params.initial_roots(nb_actions);
   int next_action = 0;  // round robin first, so every action appears
   for (int t = 0; t < nb_teams; ++t) {
     const int max_edges = std::min(params.tpg.maxInitOutgoingEdges, nb_actions);
-    const int nb_edges = std::max(1, std::min(nb_actions, 2 + static_cast<int>(pick(rng, static_cast<std::size_t>(std::max(1, max_edges - 1))))));
+    const int nb_edges = std::max(
+        1, std::min(nb_actions, 2 + static_cast<int>(pick(rng, static_cast<std::size_t>(
+                                                                   std::max(1, max_edges - 1))))));
     std::set<int> used;
     Team team;
     while (static_cast<int>(team.edges.size()) < nb_edges) {
-      int action = next_action < nb_actions ? next_action++ : static_cast<int>(pick(rng, static_cast<std::size_t>(nb_actions)));
+      int action = next_action < nb_actions
+                       ? next_action++
+                       : static_cast<int>(pick(rng, static_cast<std::size_t>(nb_actions)));
       if (used.count(action)) continue;
       used.insert(action);
       const std::uint32_t prog = pop.add_program(random_program(shape, params.prog, rng));
@@ -145,8 +152,9 @@ Program unique_mutation(const Population& pop, const Program& source, const Trai
   return prog;
 }
 
-void mutate_team(Population& pop, std::uint32_t child, const std::vector<std::uint32_t>& preexisting,
-                 const TrainParams& params, const Archive& archive, Rng& rng) {
+void mutate_team(Population& pop, std::uint32_t child,
+                 const std::vector<std::uint32_t>& preexisting, const TrainParams& params,
+                 const Archive& archive, Rng& rng) {
   const auto& tp = params.tpg;
   // Deletions: the first is certain above two edges, further ones geometric.
   {
@@ -211,8 +219,8 @@ void populate(Population& pop, const TrainParams& params, const Archive& archive
   for (std::uint32_t i = 0; i < preexisting.size(); ++i) preexisting[i] = i;
   std::size_t nb_roots = parents.size();
   // Bounded: children that point to roots turn them into inner teams, so progress can stall.
-  for (int tries = 0; nb_roots < static_cast<std::size_t>(params.tpg.nbRoots) &&
-                      tries < 20 * params.tpg.nbRoots;
+  for (int tries = 0;
+       nb_roots < static_cast<std::size_t>(params.tpg.nbRoots) && tries < 20 * params.tpg.nbRoots;
        ++tries) {
     const std::uint32_t parent = parents[pick(rng, parents.size())];
     Team copy = pop.graph.teams[parent];

@@ -42,8 +42,9 @@ struct Population {
 
 // GEGELATI's initial graph: initNbRoots teams of 2..maxInitOutgoingEdges edges, each with a new
 // random program, to distinct actions, every action used at least once when possible.
-Population initial_population(const TrainParams& params, const std::vector<std::string>& action_labels,
-                              int observation_size, Rng& rng);
+Population initial_population(const TrainParams& params,
+                              const std::vector<std::string>& action_labels, int observation_size,
+                              Rng& rng);
 
 // Step 1 of a generation: adds mutated copies of random root teams until there are nbRoots root
 // teams. New and mutated programs are re-mutated until the archive finds them unique.

@@ -14,7 +14,7 @@ Operand random_operand(const ProgramShape& s, Rng& rng) {
   if (nb_sources == 2 && source == 1) source = kObservation;
   Operand o;
   o.source = static_cast<std::uint8_t>(source);
-  const int size = source == kRegisters ? s.nb_registers
+  const int size = source == kRegisters   ? s.nb_registers
                    : source == kConstants ? s.nb_constants
                                           : s.observation_size;
   o.location = static_cast<std::uint16_t>(pick(rng, size));
@@ -70,7 +70,7 @@ void mutate_program(Program& prog, const ProgramShape& s, const ProgramMutationP
         if ((field - 2) % 2 == 0) {
           o = random_operand(s, rng);
         } else {
-          const int size = o.source == kRegisters ? s.nb_registers
+          const int size = o.source == kRegisters   ? s.nb_registers
                            : o.source == kConstants ? s.nb_constants
                                                     : s.observation_size;
           o.location = static_cast<std::uint16_t>(pick(rng, size));

@@ -17,7 +17,12 @@ namespace {
 constexpr const char* kCheckpointFormat = "tpg-explain-checkpoint";
 constexpr int kCheckpointVersion = 1;
 // Stream tags keep the hashed streams of different purposes apart.
-enum StreamTag : std::uint64_t { kInitStream = 1, kPopulateStream = 2, kEvalStream = 3, kSeedStream = 4 };
+enum StreamTag : std::uint64_t {
+  kInitStream = 1,
+  kPopulateStream = 2,
+  kEvalStream = 3,
+  kSeedStream = 4
+};
 
 // Collects the raw bids of one decision, for the archive.
 struct BidRecorder {
@@ -48,7 +53,8 @@ std::uint64_t training_seed(std::uint64_t run_seed, int generation, int iteratio
          (1ULL << 63);
 }
 
-Trainer::Trainer(TrainerSetup setup) : setup_(std::move(setup)), archive_(static_cast<std::size_t>(setup_.params.archiveSize)) {
+Trainer::Trainer(TrainerSetup setup)
+    : setup_(std::move(setup)), archive_(static_cast<std::size_t>(setup_.params.archiveSize)) {
   auto env = setup_.make_environment();
   std::vector<std::string> labels;
   for (int a = 0; a < env->nb_actions(); ++a) labels.push_back(env->action_label(a));
@@ -60,7 +66,8 @@ GenerationReport Trainer::run_generation() {
   const auto start = std::chrono::steady_clock::now();
   GenerationReport report;
   report.generation = generation_;
-  Rng populate_rng(hash_seq({kPopulateStream, setup_.run_seed, static_cast<std::uint64_t>(generation_)}));
+  Rng populate_rng(
+      hash_seq({kPopulateStream, setup_.run_seed, static_cast<std::uint64_t>(generation_)}));
   populate(population_, setup_.params, archive_, populate_rng);
   evaluate(report);
   decimate();
@@ -110,8 +117,9 @@ void Trainer::evaluate(GenerationReport& report) {
     for (std::size_t j = next++; j < jobs.size(); j = next++) {
       const Job& job = jobs[j];
       JobResult& out = results[j];
-      Rng rng(hash_seq({kEvalStream, setup_.run_seed, static_cast<std::uint64_t>(generation_),
-                        population_.teams[job.team].uid, static_cast<std::uint64_t>(job.iteration)}));
+      Rng rng(
+          hash_seq({kEvalStream, setup_.run_seed, static_cast<std::uint64_t>(generation_),
+                    population_.teams[job.team].uid, static_cast<std::uint64_t>(job.iteration)}));
       env->reset(training_seed(setup_.run_seed, generation_, job.iteration));
       const VertexRef root{VertexRef::kTeam, job.team};
       std::uint64_t step = 0;
@@ -121,8 +129,10 @@ void Trainer::evaluate(GenerationReport& report) {
         // Reservoir sampling over the job's decisions (slot chosen before deciding).
         std::size_t slot = SIZE_MAX;
         if (reservoir > 0) {
-          if (step <= reservoir) slot = static_cast<std::size_t>(step - 1);
-          else if (const std::uint64_t k = rng.below(step); k < reservoir) slot = static_cast<std::size_t>(k);
+          if (step <= reservoir)
+            slot = static_cast<std::size_t>(step - 1);
+          else if (const std::uint64_t k = rng.below(step); k < reservoir)
+            slot = static_cast<std::size_t>(k);
         }
         Decision d;
         if (slot == SIZE_MAX) {
@@ -198,7 +208,8 @@ void Trainer::decimate() {
 Agent Trainer::best_agent() const {
   const int team = population_.team_of_uid(best_uid_);
   if (team < 0) throw std::runtime_error("no evaluated root yet");
-  Agent agent = extract_policy(population_.graph, {VertexRef::kTeam, static_cast<std::uint32_t>(team)});
+  Agent agent =
+      extract_policy(population_.graph, {VertexRef::kTeam, static_cast<std::uint32_t>(team)});
   const TeamRecord& rec = population_.teams[static_cast<std::size_t>(team)];
   agent.provenance = {
       {"tool", "tpg-explain"},
@@ -236,11 +247,14 @@ void Trainer::save_checkpoint(const std::filesystem::path& path) const {
 namespace {
 // The checkpoint's parameters equal `wanted`, nbGenerations aside (a finished run can be continued
 // for more generations, and a curriculum stage may run its own number).
-void check_same_params(const nlohmann::json& j, const TrainParams& wanted_params, const std::string& origin) {
+void check_same_params(const nlohmann::json& j, const TrainParams& wanted_params,
+                       const std::string& origin) {
   nlohmann::json saved = j.at("params"), wanted = train_params_to_json(wanted_params);
   saved.erase("nbGenerations");
   wanted.erase("nbGenerations");
-  if (saved != wanted) throw ConfigError(origin + ": field 'params': the checkpoint was written with other parameters");
+  if (saved != wanted)
+    throw ConfigError(origin +
+                      ": field 'params': the checkpoint was written with other parameters");
 }
 
 nlohmann::json read_checkpoint(const std::string& origin) {
@@ -257,24 +271,29 @@ void Trainer::load_checkpoint(const std::filesystem::path& path) {
   const std::string origin = path.string();
   const nlohmann::json j = read_checkpoint(origin);
   try {
-    if (j.at("run_seed") != setup_.run_seed) throw ConfigError(origin + ": field 'run_seed': the checkpoint was written with another --seed");
+    if (j.at("run_seed") != setup_.run_seed)
+      throw ConfigError(origin +
+                        ": field 'run_seed': the checkpoint was written with another --seed");
     check_same_params(j, setup_.params, origin);
     if (j.at("environment") != setup_.environment_description)
-      throw ConfigError(origin + ": field 'environment': the checkpoint was written for another environment");
+      throw ConfigError(
+          origin + ": field 'environment': the checkpoint was written for another environment");
     population_ = Population::from_json(j.at("population"));
     archive_ = Archive::from_json(j.at("archive"));
     generation_ = j.at("generation").get<int>();
     best_uid_ = j.at("best_uid").get<std::uint64_t>();
     best_score_ = j.at("best_score").get<double>();
     best_generation_ = j.at("best_generation").get<int>();
-    initial_population_ = j.contains("initial_population") ? j["initial_population"] : nlohmann::json();
+    initial_population_ =
+        j.contains("initial_population") ? j["initial_population"] : nlohmann::json();
   } catch (const nlohmann::json::exception& e) {
     throw ConfigError(origin + ": damaged checkpoint: " + e.what());
   }
 }
 
 void Trainer::start_from_population(const std::filesystem::path& other_checkpoint) {
-  if (generation_ != 0) throw ConfigError("a population can only be taken over before the first generation");
+  if (generation_ != 0)
+    throw ConfigError("a population can only be taken over before the first generation");
   const std::string origin = other_checkpoint.string();
   const nlohmann::json j = read_checkpoint(origin);
   try {
@@ -282,7 +301,9 @@ void Trainer::start_from_population(const std::filesystem::path& other_checkpoin
     Population pop = Population::from_json(j.at("population"));
     if (pop.graph.observation_size != population_.graph.observation_size ||
         pop.graph.actions.size() != population_.graph.actions.size())
-      throw ConfigError(origin + ": field 'population': its observation size or action count differs from this environment's");
+      throw ConfigError(origin +
+                        ": field 'population': its observation size or action count differs from "
+                        "this environment's");
     for (TeamRecord& rec : pop.teams) rec = TeamRecord{rec.uid, 0.0, 0};
     population_ = std::move(pop);
     archive_ = Archive(static_cast<std::size_t>(setup_.params.archiveSize));
