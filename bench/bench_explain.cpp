@@ -3,7 +3,10 @@
 // 100 episodes in a few seconds). Run with --benchmark_repetitions=5 to read medians.
 #include <benchmark/benchmark.h>
 
+#include <sys/mman.h>
+
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <string>
 
@@ -14,6 +17,7 @@
 #include "core/tpg/decision.hpp"
 #include "core/tpg/gegelati_dot.hpp"
 #include "core/util/json_config.hpp"
+#include "core/util/memory_policy.hpp"
 #include "explain/attribution.hpp"
 #include "explain/episode.hpp"
 #include "explain/stats.hpp"
@@ -194,8 +198,32 @@ void register_all() {
 
 }  // namespace
 
+// What one fresh 4 KiB page costs on this machine (first touch of new anonymous memory): the
+// price a trace pays for every page it fills when its memory comes fresh from the kernel.
+void fresh_page_touch(benchmark::State& state) {
+  constexpr std::size_t kPages = 2048, kPage = 4096;
+  double touching = 0;  // seconds spent touching, mmap and munmap left out
+  for (auto _ : state) {
+    void* block =
+        ::mmap(nullptr, kPages * kPage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (block == MAP_FAILED) {
+      state.SkipWithError("mmap failed");
+      return;
+    }
+    auto* bytes = static_cast<volatile char*>(block);
+    const auto start = std::chrono::steady_clock::now();
+    for (std::size_t p = 0; p < kPages; ++p) bytes[p * kPage] = 1;
+    touching += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ::munmap(block, kPages * kPage);
+  }
+  state.counters["us_per_page"] = 1e6 * touching / static_cast<double>(state.iterations() * kPages);
+}
+
 int main(int argc, char** argv) {
+  // As the CLI does (core/util/memory_policy.hpp): freed traces are reused, not re-faulted.
+  tpgx::keep_freed_memory();
   benchmark::Initialize(&argc, argv);
+  benchmark::RegisterBenchmark("fresh_page_touch", fresh_page_touch)->Unit(benchmark::kMillisecond);
   register_all();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

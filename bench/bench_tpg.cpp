@@ -2,6 +2,7 @@
 // observations, effective lines per second on 96-line programs, and one study-sized generation.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -11,6 +12,7 @@
 #include "core/tpg/evolution/program_mutation.hpp"
 #include "core/tpg/evolution/trainer.hpp"
 #include "core/tpg/gegelati_dot.hpp"
+#include "core/tpg/program_analysis.hpp"
 #include "core/train/forest_task.hpp"
 #include "core/util/csv.hpp"
 
@@ -97,6 +99,63 @@ void BM_EffectiveLines96StudyMix(benchmark::State& s) { effective_lines(s, true)
 void BM_EffectiveLines96Arithmetic(benchmark::State& s) { effective_lines(s, false); }
 BENCHMARK(BM_EffectiveLines96StudyMix);
 BENCHMARK(BM_EffectiveLines96Arithmetic);
+
+// The floor under the study mix: only the libm calls (exp, log, cos, sin, tan) of the same
+// chains, on the operand values the chains give them, with nothing else around them. Bit-exact
+// GEGELATI results need glibc's own functions, so no interpreter of these programs can beat
+// lines / (this time); the counter reports that bound.
+void BM_EffectiveLines96StudyMixLibmOnly(benchmark::State& state) {
+  const tpg::Agent a = chain_agent(true);
+  const tpg::CompiledAgent c = tpg::compile_agent(a);
+  std::vector<double> observation(c.observation_size);
+  Rng rng(3);
+  for (double& v : observation) v = rng.uniform01();
+  // Replay the chains line by line (each line reads r0 and writes r0) to collect the inputs.
+  const std::vector<tpg::Opcode> ops = tpg::instruction_opcodes(a);
+  std::vector<std::pair<tpg::Opcode, double>> calls;
+  std::int64_t lines = 0;
+  for (const tpg::Program& p : a.programs) {
+    double r0 = 0.0;
+    for (const tpg::Line& l : p.lines) {
+      const tpg::Operand& o = l.operands[1];
+      const double b = o.source == tpg::kObservation ? observation[o.location % c.observation_size]
+                                                     : p.constants[o.location % p.constants.size()];
+      const tpg::Opcode op = ops[l.instruction];
+      if (tpg::opcode_arity(op) == 1 && op != tpg::Opcode::relu) calls.emplace_back(op, r0);
+      r0 = tpg::apply_opcode(op, r0, b);
+      ++lines;
+    }
+  }
+  std::int64_t executed = 0;
+  for (auto _ : state) {
+    for (const auto& [op, x] : calls) {
+      double y = 0;
+      switch (op) {
+        case tpg::Opcode::exp:
+          y = std::exp(x);
+          break;
+        case tpg::Opcode::ln:
+          y = std::log(x);
+          break;
+        case tpg::Opcode::cos:
+          y = std::cos(x);
+          break;
+        case tpg::Opcode::sin:
+          y = std::sin(x);
+          break;
+        default:
+          y = std::tan(x);
+          break;
+      }
+      benchmark::DoNotOptimize(y);
+    }
+    executed += lines;
+  }
+  state.counters["libm_calls_per_pass"] = static_cast<double>(calls.size());
+  state.counters["effective_lines_per_second_bound"] =
+      benchmark::Counter(static_cast<double>(executed), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_EffectiveLines96StudyMixLibmOnly);
 
 // Generations of the study's setting on static50 with 2 threads (the first ones: episodes are
 // short while agents still crash early; `tpg-explain bench train` measures later generations).

@@ -3,9 +3,11 @@
 
 #include "cli/command.hpp"
 #include "core/util/json_config.hpp"
+#include "core/util/memory_policy.hpp"
 
 int main(int argc, char** argv) {
   using namespace tpgx::cli;
+  tpgx::keep_freed_memory();
   CLI::App app{"tpg-explain: train TPG agents for the drone forest and explain every decision"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(TPGX_VERSION));

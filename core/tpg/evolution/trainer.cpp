@@ -57,6 +57,7 @@ Trainer::Trainer(TrainerSetup setup)
     : setup_(std::move(setup)), archive_(static_cast<std::size_t>(setup_.params.archiveSize)) {
   auto env = setup_.make_environment();
   std::vector<std::string> labels;
+  labels.reserve(static_cast<std::size_t>(env->nb_actions()));
   for (int a = 0; a < env->nb_actions(); ++a) labels.push_back(env->action_label(a));
   Rng rng(hash_seq({kInitStream, setup_.run_seed}));
   population_ = initial_population(setup_.params, labels, env->observation_size(), rng);

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# The curriculum protocol (docs/results.md, "curriculum" rows): train on SETUP starting from the
+# population of an earlier run's checkpoint (`train --init-population`, docs/training.md) instead
+# of a random graph, for several run seeds; keep the run with the best accuracy on VALIDATION
+# forests 1000..1099 (never the evaluation seeds) and evaluate it on the study's forests 0..99.
+#
+#   FROM=CHECKPOINT SETUP=static100 examples/curriculum_agents.sh [CLI] [OUT_DIR]
+#
+# FROM (required): checkpoint.cbor of the run to start from (e.g. the improved protocol's
+#   build/improved/checkpoints/static50-1/checkpoint.cbor);
+# SETUP (default static100), SEEDS (default "1 2 3"), GENERATIONS (default 250),
+# THREADS (default: all cores; results do not depend on it), TAG (default: SETUP-curriculum).
+# Runs resume from their own checkpoints, so running again with a larger GENERATIONS continues
+# them.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+CLI=${1:-build/cli/tpg-explain}
+OUT=${2:-build/curriculum}
+: "${FROM:?set FROM to the checkpoint.cbor to start from}"
+SETUP=${SETUP:-static100}
+SEEDS=${SEEDS:-1 2 3}
+GENERATIONS=${GENERATIONS:-250}
+THREADS=${THREADS:-$(nproc)}
+TAG=${TAG:-$SETUP-curriculum}
+PARAMS=examples/params/study_best.json
+mkdir -p "$OUT/agents" "$OUT/logs" "$OUT/checkpoints"
+
+best_seed=""; best_acc=-1
+for seed in $SEEDS; do
+  run="$TAG-$seed"
+  start=$(date +%s)
+  "$CLI" train --env "examples/envs/$SETUP.json" --params "$PARAMS" --seed "$seed" --threads "$THREADS" \
+    --generations "$GENERATIONS" --checkpoint "$OUT/checkpoints/$run" --resume --init-population "$FROM" \
+    -o "$OUT/agents/$run.json" --json > "$OUT/logs/$run.jsonl" 2> "$OUT/logs/$run.log"
+  echo "$run: $(( $(date +%s) - start )) s, $THREADS threads" >> "$OUT/logs/wall_times.txt"
+  "$CLI" eval "$OUT/agents/$run.json" --env "examples/envs/$SETUP.json" --seeds 1000..1099 \
+    > "$OUT/logs/$run.validation.txt"
+  acc=$(tail -n 1 "$OUT/logs/$run.validation.txt" | awk '{print $2+0}')
+  echo "$run: validation accuracy $acc%" | tee -a "$OUT/logs/selection.txt" >&2
+  if awk -v a="$acc" -v b="$best_acc" 'BEGIN{exit !(a > b)}'; then best_acc=$acc; best_seed=$seed; fi
+done
+cp "$OUT/agents/$TAG-$best_seed.json" "$OUT/agents/$TAG.json"
+echo "$TAG: kept seed $best_seed (validation $best_acc%)" | tee -a "$OUT/logs/selection.txt" >&2
+for env in static50 static100 dynamic; do
+  "$CLI" eval "$OUT/agents/$TAG.json" --env "examples/envs/$env.json" --seeds 0..99 > "$OUT/logs/eval_${TAG}_on_$env.txt"
+  echo "$TAG on $env: $(tail -n 1 "$OUT/logs/eval_${TAG}_on_$env.txt")"
+done
