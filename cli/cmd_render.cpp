@@ -16,6 +16,7 @@
 #include "explain/trace_json.hpp"
 #include "render/graph_dot.hpp"
 #include "render/trajectory_image.hpp"
+#include "webview/trace_trajectory.hpp"
 
 namespace tpgx::cli {
 namespace {
@@ -29,21 +30,6 @@ explain::EpisodeTrace load_checked_trace(const std::string& path, const tpg::Age
     throw ConfigError(path + ": the trace was recorded with another agent (hash " +
                       trace.agent_hash + ")");
   return trace;
-}
-
-render::TrajectoryInput trajectory_from_trace(const explain::EpisodeTrace& trace) {
-  render::TrajectoryInput input;
-  input.env = trace.config;
-  input.seed = trace.seed;
-  input.steps.reserve(trace.steps.size());
-  for (std::size_t k = 0; k < trace.steps.size(); ++k) {
-    const explain::TraceStep& s = trace.steps[k];
-    input.steps.push_back({s.x, s.y, s.action_id, trace.read_beams(k)});
-  }
-  input.end = {trace.final_x, trace.final_y};
-  input.outcome = trace.outcome;
-  if (trace.outcome == forest::Outcome::Collision) input.collision = input.end;
-  return input;
 }
 
 // The path of decision `step`: its visited teams and their winning edges.
@@ -174,7 +160,8 @@ int run_dot(const DotOptions& o) {
 int run_render(const RenderOptions& o) {
   if (o.output.empty() && o.frames.empty())
     throw ConfigError("render: give -o OUT.png, --frames DIR, or both");
-  const render::TrajectoryInput input = trajectory_from_trace(load_checked_trace(o.trace, nullptr));
+  const render::TrajectoryInput input =
+      webview::trajectory_from_trace(load_checked_trace(o.trace, nullptr));
   // Plain variables, not a structured binding: clang 14 cannot capture bindings in lambdas.
   const std::pair<int, int> size = o.size.empty() ? std::pair<int, int>{0, 0} : parse_size(o.size);
   const int w = size.first, h = size.second;

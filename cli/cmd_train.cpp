@@ -13,12 +13,13 @@
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
 #include "cli/ppo_commands.hpp"
-#include "cli/seed_range.hpp"
 #include "core/forest/config.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/evolution/trainer.hpp"
 #include "core/train/forest_task.hpp"
 #include "core/util/atomic_file.hpp"
+#include "core/util/json_config.hpp"
+#include "core/util/seed_range.hpp"
 
 namespace tpgx::cli {
 namespace {
@@ -167,7 +168,7 @@ train::PolicyFactory eval_policy(const EvalOptions& o, const forest::ForestConfi
 
 int run_eval(const EvalOptions& o) {
   const forest::ForestConfig env = forest::load_forest_config(o.env);
-  const SeedRange seeds = parse_seed_range(o.seeds);
+  const SeedRange seeds = parse_seed_range(o.seeds, "--seeds");
   const int threads = o.threads > 0
                           ? o.threads
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -11,17 +11,14 @@
 
 #include "core/forest/config.hpp"
 #include "core/tpg/agent.hpp"
+#include "core/util/seed_range.hpp"
 #include "explain/graph_structure.hpp"
 
 namespace tpgx::explain {
 
-// Forest seeds first..last, both included.
-struct SeedRange {
-  std::uint64_t first = 0, last = 99;
-  std::uint64_t count() const { return last - first + 1; }
-};
-// "A..B" (inclusive) or "A". Throws tpgx::ConfigError naming `what` (e.g. "--seeds").
-SeedRange parse_seed_range(const std::string& text, const std::string& what);
+// Forest seeds first..last, both included (core/util/seed_range.hpp).
+using tpgx::parse_seed_range;
+using tpgx::SeedRange;
 
 // The distribution of a quantity that may be +inf (margins) but never NaN.
 struct Distribution {

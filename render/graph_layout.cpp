@@ -28,11 +28,6 @@ void set_graph(Agraph_t* g, const char* name, const char* value) {
 
 }  // namespace
 
-std::mutex& graphviz_mutex() {
-  static std::mutex mutex;
-  return mutex;
-}
-
 GraphLayout choose_graph_layout(std::size_t teams, std::size_t edges, std::size_t threshold_teams) {
   GraphLayout layout;
   if (teams > threshold_teams) {

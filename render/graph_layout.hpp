@@ -3,15 +3,16 @@
 // layout settings that stay fast on large graphs. Graphviz keeps global state and is not
 // thread-safe: every use, from building a graph to freeing it, holds graphviz_mutex().
 #include <cstddef>
-#include <mutex>
 #include <string>
+
+#include "core/util/graphviz_lock.hpp"
 
 struct Agraph_s;  // Graphviz's Agraph_t
 
 namespace tpgx::render {
 
-// The one lock around every libcgraph / libgvc call of render/.
-std::mutex& graphviz_mutex();
+// The one lock around every libcgraph / libgvc call (core/util/graphviz_lock.hpp).
+using tpgx::graphviz_mutex;
 
 // How much of dot's optimisation a graph can afford.
 enum class LayoutTier {

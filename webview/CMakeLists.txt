@@ -18,6 +18,7 @@ add_library(tpgx_webview STATIC
   report_data.cpp
   report_page.cpp
   report.cpp
+  trace_trajectory.cpp
   ${TPGX_WEBVIEW_ASSETS_CPP})
 target_include_directories(tpgx_webview PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tpgx_webview

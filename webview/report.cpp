@@ -13,6 +13,7 @@
 #include "render/trajectory_scene.hpp"
 #include "webview/report_data.hpp"
 #include "webview/report_page.hpp"
+#include "webview/trace_trajectory.hpp"
 
 namespace tpgx::webview {
 namespace {
@@ -20,22 +21,9 @@ namespace {
 constexpr const char* kImageFile = "trajectory.png";
 constexpr const char* kGraphFile = "graph.svg";
 
-render::TrajectoryInput trajectory_input(const explain::EpisodeTrace& trace) {
-  render::TrajectoryInput input;
-  input.env = trace.config;
-  input.seed = trace.seed;
-  for (std::size_t k = 0; k < trace.steps.size(); ++k)
-    input.steps.push_back(
-        {trace.steps[k].x, trace.steps[k].y, trace.steps[k].action_id, trace.read_beams(k)});
-  input.end = {trace.final_x, trace.final_y};
-  input.outcome = trace.outcome;
-  if (trace.outcome == forest::Outcome::Collision) input.collision = input.end;
-  return input;
-}
-
 // The whole episode's picture (no step shown: the page marks the current position itself).
 std::pair<std::string, render::Viewport> trajectory_png(const explain::EpisodeTrace& trace) {
-  const render::TrajectoryInput input = trajectory_input(trace);
+  const render::TrajectoryInput input = trajectory_from_trace(trace);
   render::EpisodeReplay replay(input);
   const render::Scene scene = render::build_trajectory_scene(input, replay, {});
   const auto backend = render::make_raster_backend();

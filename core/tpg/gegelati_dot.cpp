@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/util/atomic_file.hpp"
+#include "core/util/graphviz_lock.hpp"
 #include "core/util/json_config.hpp"
 
 namespace tpgx::tpg {
@@ -18,7 +19,6 @@ namespace tpgx::tpg {
 namespace {
 
 // libcgraph reports errors through a global callback; keep the last message for our error text.
-std::mutex g_cgraph_mutex;
 std::string g_cgraph_error;
 int capture_cgraph_error(char* message) {
   g_cgraph_error += message;
@@ -124,7 +124,7 @@ Agent import_gegelati_dot_text(const std::string& text, const std::string& origi
                                const GegelatiImportOptions& options) {
   std::unique_ptr<Agraph_t, GraphCloser> graph;
   {
-    std::lock_guard<std::mutex> lock(g_cgraph_mutex);  // Graphviz is not thread-safe
+    std::lock_guard<std::mutex> lock(graphviz_mutex());  // Graphviz is not thread-safe
     g_cgraph_error.clear();
     agseterrf(capture_cgraph_error);
     graph.reset(agmemread(text.c_str()));
