@@ -25,8 +25,8 @@ int run_prune(const PruneOptions& o) {
   } else {
     if (o.env.empty()) throw tpgx::ConfigError("--env: required for --tier verified");
     const forest::ForestConfig env = forest::load_forest_config(o.env);
-    const auto corpus = explain::parse_seed_range(o.corpus, "--corpus-seeds");
-    const auto verify = explain::parse_seed_range(o.verify, "--verify-seeds");
+    const auto corpus = parse_seed_range(o.corpus, "--corpus-seeds");
+    const auto verify = parse_seed_range(o.verify, "--verify-seeds");
     if (!(corpus.last < verify.first || verify.last < corpus.first))
       throw tpgx::ConfigError(
           "--verify-seeds: must not overlap --corpus-seeds (verification needs unseen episodes)");

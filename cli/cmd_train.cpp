@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -37,7 +38,7 @@ struct TrainOptions {
 
 std::string format_duration(double s) {
   char buf[32];
-  const long t = static_cast<long>(s + 0.5);
+  const long t = std::lround(s);
   std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
   return buf;
 }

@@ -24,7 +24,7 @@ int run_report(ReportArgs a) {
   const tpg::Agent agent = load_agent_argument(a.agent);
   const forest::ForestConfig config = forest::load_forest_config(a.env);
   if (!a.stats_seeds.empty())
-    a.options.stats_seeds = explain::parse_seed_range(a.stats_seeds, "--stats-seeds");
+    a.options.stats_seeds = parse_seed_range(a.stats_seeds, "--stats-seeds");
   a.options.agent_origin = a.agent;
   const webview::ReportFiles report = webview::write_report(agent, config, a.options, a.output);
   const double seconds =

@@ -33,7 +33,10 @@ struct Registry {
   // Binds the function of an already created subcommand (for late-bound option storage).
   void bind(CLI::App* app, std::function<int()> run) {
     for (auto& e : entries)
-      if (e.app == app) e.run = std::move(run);
+      if (e.app == app) {
+        e.run = std::move(run);
+        return;
+      }
   }
 };
 

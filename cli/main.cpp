@@ -1,5 +1,6 @@
 // tpg-explain: train Tangled Program Graph agents on the drone forest and show why they act.
 #include <iostream>
+#include <ranges>
 
 #include "cli/command.hpp"
 #include "core/util/json_config.hpp"
@@ -23,10 +24,10 @@ int main(int argc, char** argv) {
     return code == 0 ? kOk : kBadInput;
   }
   // The chosen leaf subcommand (nested ones such as "bench sim" included).
-  for (auto it = registry.entries.rbegin(); it != registry.entries.rend(); ++it) {
-    if (!it->app->parsed()) continue;
+  for (const auto& entry : std::views::reverse(registry.entries)) {
+    if (!entry.app->parsed()) continue;
     try {
-      return it->run();
+      return entry.run();
     } catch (const tpgx::ConfigError& e) {
       std::cerr << "error: " << e.what() << "\n";
       return kBadInput;

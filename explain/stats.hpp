@@ -16,10 +16,6 @@
 
 namespace tpgx::explain {
 
-// Forest seeds first..last, both included (core/util/seed_range.hpp).
-using tpgx::parse_seed_range;
-using tpgx::SeedRange;
-
 // The distribution of a quantity that may be +inf (margins) but never NaN.
 struct Distribution {
   std::uint64_t count = 0, zero_count = 0, infinite_count = 0;

@@ -1,7 +1,8 @@
 #include "explain/trace_compare.hpp"
 
+#include <bit>
 #include <cmath>
-#include <cstring>
+#include <cstdint>
 
 #include "core/forest/config.hpp"
 #include "core/util/csv.hpp"
@@ -12,7 +13,7 @@ namespace {
 
 bool same_double(double a, double b) {
   if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
-  return std::memcmp(&a, &b, sizeof a) == 0;
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
 
 // Walks two traces in parallel, stopping at the first difference.

@@ -35,6 +35,7 @@ GraphSubgraph parse_graph_subgraph(std::string_view text);
 // An edge of the agent: edge `edge` of team `team`.
 struct EdgeKey {
   std::uint32_t team = 0, edge = 0;
+  // NOLINTNEXTLINE(modernize-use-nullptr): clang-tidy 14 misreads a defaulted <=>
   auto operator<=>(const EdgeKey&) const = default;
 };
 

@@ -11,8 +11,7 @@ struct Agraph_s;  // Graphviz's Agraph_t
 
 namespace tpgx::render {
 
-// The one lock around every libcgraph / libgvc call (core/util/graphviz_lock.hpp).
-using tpgx::graphviz_mutex;
+// Every libcgraph / libgvc call holds tpgx::graphviz_mutex() (core/util/graphviz_lock.hpp).
 
 // How much of dot's optimisation a graph can afford.
 enum class LayoutTier {

@@ -83,11 +83,12 @@ std::vector<std::size_t> explained_steps(std::size_t steps, const std::vector<st
 ReportFiles build_report(const tpg::Agent& agent, const forest::ForestConfig& config,
                          const ReportOptions& o) {
   const explain::EpisodeTrace trace = explain::trace_episode(agent, config, o.seed, o.root);
-  const explain::SeedRange seeds = o.stats_seeds.value_or(explain::SeedRange{o.seed, o.seed});
+  const SeedRange seeds = o.stats_seeds.value_or(SeedRange{o.seed, o.seed});
   const explain::UsageStats stats = explain::collect_stats(agent, config, seeds, o.root);
   const std::vector<explain::FragileStep> fragile = explain::fragile_steps(trace, o.fragile_count);
 
   std::vector<std::size_t> fragile_indices;
+  fragile_indices.reserve(fragile.size());
   for (const explain::FragileStep& f : fragile) fragile_indices.push_back(f.step);
   std::vector<explain::StepExplanation> explanations;
   for (std::size_t k : explained_steps(trace.steps.size(), fragile_indices, o.explained_steps_cap))

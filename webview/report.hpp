@@ -18,9 +18,9 @@ namespace tpgx::webview {
 
 struct ReportOptions {
   std::uint64_t seed = 0;
-  std::uint32_t root = 0;                         // index into the agent's roots
-  std::optional<explain::SeedRange> stats_seeds;  // usage statistics; default: `seed` alone
-  std::size_t fragile_count = 20;                 // the most fragile decisions listed
+  std::uint32_t root = 0;                // index into the agent's roots
+  std::optional<SeedRange> stats_seeds;  // usage statistics; default: `seed` alone
+  std::size_t fragile_count = 20;        // the most fragile decisions listed
   // Attribution and thresholds are precomputed (the page cannot compute them offline) for every
   // step of an episode of at most this many steps; for a longer one, for the fragile steps and
   // this many evenly spaced ones (the page says so for the others).

@@ -41,6 +41,7 @@ struct VertexRef {
   std::uint32_t index = 0;  // into Agent::teams or Agent::actions
   bool is_team() const { return kind == kTeam; }
   bool operator==(const VertexRef&) const = default;
+  // NOLINTNEXTLINE(modernize-use-nullptr): clang-tidy 14 misreads a defaulted <=>
   auto operator<=>(const VertexRef&) const = default;
 };
 

@@ -2,8 +2,9 @@
 // program runs once per decision, introns are skipped, read sets are the effective reads.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
-#include <cstring>
+#include <cstdint>
 
 #include "core/tpg/compiled_agent.hpp"
 #include "core/tpg/decision.hpp"
@@ -158,7 +159,8 @@ double reference_result(const Agent& a, const Program& p, const std::vector<doub
 }
 
 bool same_value(double x, double y) {
-  return (std::isnan(x) && std::isnan(y)) || std::memcmp(&x, &y, sizeof x) == 0;
+  return (std::isnan(x) && std::isnan(y)) ||
+         std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
 }
 
 // Random programs rich in chains (the shapes that forwarding and fused pairs handle) give the

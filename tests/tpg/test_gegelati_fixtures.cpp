@@ -3,8 +3,9 @@
 // bit.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
-#include <cstring>
+#include <cstdint>
 #include <deque>
 #include <set>
 
@@ -118,7 +119,7 @@ double run_all_lines(const Agent& a, const Program& p, const double* obs) {
 
 bool same_bits(double x, double y) {
   if (std::isnan(x) && std::isnan(y)) return true;
-  return std::memcmp(&x, &y, sizeof x) == 0;
+  return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
 }
 
 TEST(GegelatiFixtures, BestProgramBidsAreBitExact) {
