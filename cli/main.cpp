@@ -1,6 +1,5 @@
 // tpg-explain: train Tangled Program Graph agents on the drone forest and show why they act.
 #include <iostream>
-#include <ranges>
 
 #include "cli/command.hpp"
 #include "core/util/json_config.hpp"
@@ -24,7 +23,9 @@ int main(int argc, char** argv) {
     return code == 0 ? kOk : kBadInput;
   }
   // The chosen leaf subcommand (nested ones such as "bench sim" included).
-  for (const auto& entry : std::views::reverse(registry.entries)) {
+  // (An index loop: clang 14 cannot compile libstdc++ 12's views::reverse.)
+  for (std::size_t i = registry.entries.size(); i-- > 0;) {
+    const auto& entry = registry.entries[i];
     if (!entry.app->parsed()) continue;
     try {
       return entry.run();

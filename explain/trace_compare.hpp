@@ -15,8 +15,8 @@ struct TraceDifference {
   std::string describe() const;  // "step 12, field path[0].winner: recorded 1, replayed 2"
 };
 
-// Doubles compare bit for bit, except that every NaN equals every NaN (payloads are not kept).
-std::optional<TraceDifference> first_difference(const EpisodeTrace& recorded,
-                                                const EpisodeTrace& replayed);
+// The first difference between a recorded trace `a` and its replay `b`. Doubles compare bit for
+// bit, except that every NaN equals every NaN (payloads are not kept).
+std::optional<TraceDifference> first_difference(const EpisodeTrace& a, const EpisodeTrace& b);
 
 }  // namespace tpgx::explain
