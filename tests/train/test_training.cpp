@@ -171,6 +171,42 @@ int run_cli(const std::vector<std::string>& args, bool wait_for_it, pid_t* pid_o
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// `train --init-population` end to end: the CLI starts a static100 run from a static50 run's
+// checkpoint and says so in the agent; a checkpoint written with other parameters is refused
+// with exit status 2 and no agent file.
+TEST(Training, CliCurriculumStartsFromAnotherRunsCheckpoint) {
+  const fs::path dir = fs::temp_directory_path() / ("tpgx_cli_curr_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  tpg::TrainParams p = tiny_params();
+  p.nbGenerations = 2;
+  write_file_atomic(dir / "params.json", tpg::train_params_to_json(p).dump());
+  p.tpg.nbRoots = 30;
+  write_file_atomic(dir / "other.json", tpg::train_params_to_json(p).dump());
+  const std::string envs = std::string(TPGX_SOURCE_DIR) + "/examples/envs/";
+  ASSERT_EQ(run_cli({"train", "--env", envs + "static50.json", "--params",
+                     (dir / "params.json").string(), "--seed", "4", "--checkpoint",
+                     (dir / "ck50").string(), "-o", (dir / "a50.json").string()},
+                    true),
+            0);
+  const std::string from = (dir / "ck50" / "checkpoint.cbor").string();
+  ASSERT_EQ(run_cli({"train", "--env", envs + "static100.json", "--params",
+                     (dir / "params.json").string(), "--seed", "6", "--init-population", from, "-o",
+                     (dir / "a100.json").string()},
+                    true),
+            0);
+  const tpg::Agent agent = tpg::load_agent(dir / "a100.json");
+  ASSERT_TRUE(agent.provenance.contains("initial_population"));
+  EXPECT_EQ(agent.provenance["initial_population"]["run_seed"], 4);
+  EXPECT_EQ(
+      run_cli({"train", "--env", envs + "static100.json", "--params", (dir / "other.json").string(),
+               "--seed", "6", "--init-population", from, "-o", (dir / "bad.json").string()},
+              true),
+      2);
+  EXPECT_FALSE(fs::exists(dir / "bad.json"));
+  fs::remove_all(dir);
+}
+
 TEST(Training, KilledProcessResumesToTheSameAgent) {
   const fs::path dir = fs::temp_directory_path() / ("tpgx_kill_" + std::to_string(::getpid()));
   fs::remove_all(dir);
