@@ -1,7 +1,8 @@
 #pragma once
 // The execution form of an agent: flat arrays of effective lines with operands resolved to
-// offsets into one memory block per thread ([registers | observation | constant pool]), so the
-// interpreter is a single switch over plain structs with no allocation and no virtual call.
+// offsets into one memory block per thread ([registers | constant pool]) or into the observation
+// (read in place), so the interpreter is a single switch over plain structs with no allocation
+// and no virtual call.
 #include <cstdint>
 #include <vector>
 
