@@ -101,57 +101,48 @@ BENCHMARK(BM_EffectiveLines96StudyMix);
 BENCHMARK(BM_EffectiveLines96Arithmetic);
 
 // The floor under the study mix: only the libm calls (exp, log, cos, sin, tan) of the same
-// chains, on the operand values the chains give them, with nothing else around them. Bit-exact
-// GEGELATI results need glibc's own functions, so no interpreter of these programs can beat
-// lines / (this time); the counter reports that bound.
+// chains, on the operand values the chains give them, grouped by function so that nothing but
+// direct calls remains (no dispatch, no dependency chain). Bit-exact GEGELATI results need
+// glibc's own functions, so no interpreter of these programs can beat lines / (this time); the
+// counter reports that bound.
 void BM_EffectiveLines96StudyMixLibmOnly(benchmark::State& state) {
   const tpg::Agent a = chain_agent(true);
-  const tpg::CompiledAgent c = tpg::compile_agent(a);
-  std::vector<double> observation(c.observation_size);
+  std::vector<double> observation(static_cast<std::size_t>(a.observation_size));
   Rng rng(3);
   for (double& v : observation) v = rng.uniform01();
   // Replay the chains line by line (each line reads r0 and writes r0) to collect the inputs.
   const std::vector<tpg::Opcode> ops = tpg::instruction_opcodes(a);
-  std::vector<std::pair<tpg::Opcode, double>> calls;
+  std::vector<std::vector<double>> inputs(tpg::kOpcodeCount);
   std::int64_t lines = 0;
   for (const tpg::Program& p : a.programs) {
     double r0 = 0.0;
     for (const tpg::Line& l : p.lines) {
       const tpg::Operand& o = l.operands[1];
-      const double b = o.source == tpg::kObservation ? observation[o.location % c.observation_size]
+      const double b = o.source == tpg::kObservation ? observation[o.location % observation.size()]
                                                      : p.constants[o.location % p.constants.size()];
       const tpg::Opcode op = ops[l.instruction];
-      if (tpg::opcode_arity(op) == 1 && op != tpg::Opcode::relu) calls.emplace_back(op, r0);
+      inputs[static_cast<std::size_t>(op)].push_back(r0);
       r0 = tpg::apply_opcode(op, r0, b);
       ++lines;
     }
   }
+  const auto each = [&inputs](tpg::Opcode op, auto f) {
+    for (double x : inputs[static_cast<std::size_t>(op)]) benchmark::DoNotOptimize(f(x));
+  };
   std::int64_t executed = 0;
   for (auto _ : state) {
-    for (const auto& [op, x] : calls) {
-      double y = 0;
-      switch (op) {
-        case tpg::Opcode::exp:
-          y = std::exp(x);
-          break;
-        case tpg::Opcode::ln:
-          y = std::log(x);
-          break;
-        case tpg::Opcode::cos:
-          y = std::cos(x);
-          break;
-        case tpg::Opcode::sin:
-          y = std::sin(x);
-          break;
-        default:
-          y = std::tan(x);
-          break;
-      }
-      benchmark::DoNotOptimize(y);
-    }
+    each(tpg::Opcode::exp, [](double x) { return std::exp(x); });
+    each(tpg::Opcode::ln, [](double x) { return std::log(x); });
+    each(tpg::Opcode::cos, [](double x) { return std::cos(x); });
+    each(tpg::Opcode::sin, [](double x) { return std::sin(x); });
+    each(tpg::Opcode::tan, [](double x) { return std::tan(x); });
     executed += lines;
   }
-  state.counters["libm_calls_per_pass"] = static_cast<double>(calls.size());
+  std::size_t calls = 0;
+  for (tpg::Opcode op :
+       {tpg::Opcode::exp, tpg::Opcode::ln, tpg::Opcode::cos, tpg::Opcode::sin, tpg::Opcode::tan})
+    calls += inputs[static_cast<std::size_t>(op)].size();
+  state.counters["libm_calls_per_pass"] = static_cast<double>(calls);
   state.counters["effective_lines_per_second_bound"] =
       benchmark::Counter(static_cast<double>(executed), benchmark::Counter::kIsRate);
 }

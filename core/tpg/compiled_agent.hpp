@@ -54,6 +54,9 @@ constexpr int fusable_index(Opcode op) {
   return -1;
 }
 
+// Every handler index fits ExecLine::dispatch.
+static_assert(kPairDispatchBase + 2 * kFusableCount * kFusableCount <= 256);
+
 // Handler of a fused pair: first line with forward 0 or kForwardA, second with kForwardA only.
 constexpr unsigned pair_dispatch(Opcode first, unsigned first_forward, Opcode second) {
   return kPairDispatchBase +
