@@ -130,6 +130,7 @@ int run_train(const TrainOptions& o) {
                           {"roots", r.nb_roots},        {"teams", r.nb_teams},
                           {"programs", r.nb_programs},  {"threads", setup.threads},
                           {"elapsed", elapsed}};
+      if (params.doValidation) j["validated"] = r.validated;
       std::cout << j.dump() << std::endl;
     }
   }

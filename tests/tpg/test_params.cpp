@@ -62,5 +62,29 @@ TEST(Params, JsonRoundTrip) {
   EXPECT_EQ(train_params_to_json(p), train_params_to_json(q));
 }
 
+// The validation counts are tpg-explain's own keys: written only with doValidation, so the
+// parameters of every other run (in checkpoints and agents' provenance) stay GEGELATI's.
+TEST(Params, ValidationKeysOnlyWithDoValidation) {
+  const TrainParams study =
+      load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
+  EXPECT_FALSE(train_params_to_json(study).contains("nbValidationEpisodes"));
+  const TrainParams p = load_train_params(std::string(TPGX_SOURCE_DIR) +
+                                          "/examples/params/study_best_validation.json");
+  EXPECT_TRUE(p.doValidation);
+  EXPECT_EQ(p.nbValidationEpisodes, 100);
+  EXPECT_EQ(p.nbValidatedRootsPerGeneration, 10);
+  const nlohmann::json written = train_params_to_json(p);
+  EXPECT_EQ(written["nbValidationEpisodes"], 100);
+  EXPECT_EQ(train_params_to_json(train_params_from_json(written, "x")), written);
+  // Apart from the switch and its counts, it is the study's setting.
+  nlohmann::json rest = written, study_json = train_params_to_json(study);
+  rest.erase("nbValidationEpisodes");
+  rest.erase("nbValidatedRootsPerGeneration");
+  rest["doValidation"] = false;
+  EXPECT_EQ(rest, study_json);
+  EXPECT_NE(error_of(R"({"nbValidationEpisodes": 0})").find("'nbValidationEpisodes'"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace tpgx::tpg

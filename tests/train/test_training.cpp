@@ -149,6 +149,78 @@ TEST(Training, CurriculumStartsFromAnotherRunsPopulation) {
   fs::remove_all(dir);
 }
 
+// doValidation: the kept root is the best of the run on fixed validation forests, copied when
+// chosen; deterministic at any thread count and across a checkpoint.
+tpg::TrainerSetup validating_setup(int threads) {
+  tpg::TrainerSetup s = tiny_setup(threads);
+  s.params.doValidation = true;
+  s.params.nbValidationEpisodes = 6;
+  s.params.nbValidatedRootsPerGeneration = 4;
+  return s;
+}
+
+TEST(Training, ValidationKeepsTheBestRootOnTheValidationForests) {
+  const tpg::TrainerSetup setup = validating_setup(2);
+  tpg::Trainer t(setup);
+  double kept = -1e300;
+  for (int g = 0; g < 6; ++g) {
+    const tpg::GenerationReport r = t.run_generation();
+    EXPECT_GT(r.validated, 0);
+    EXPECT_LE(r.validated, 4);
+    EXPECT_GE(r.best_ever, kept);  // the best validation score seen never goes down
+    kept = r.best_ever;
+  }
+  const tpg::Agent agent = t.best_agent();
+  ASSERT_TRUE(agent.provenance.contains("validation"));
+  EXPECT_EQ(agent.provenance["validation"]["episodes"], 6);
+  // The saved policy, run again on the validation forests, scores what the trainer says.
+  const forest::ForestConfig env =
+      forest::load_forest_config(std::string(TPGX_SOURCE_DIR) + "/examples/envs/static50.json");
+  forest::ForestEnv forest_env(env);
+  const train::Policy policy = train::agent_policy(agent)();
+  double sum = 0;
+  for (int e = 0; e < 6; ++e) {
+    const std::uint64_t seed = tpg::validation_seed(setup.run_seed, e);
+    EXPECT_GE(seed, 1ULL << 63);
+    for (int g = 0; g < 6; ++g)
+      for (int i = 0; i < 2; ++i) EXPECT_NE(seed, tpg::training_seed(setup.run_seed, g, i));
+    // Validation episodes end at maxNbActionsPerEval (300 here), as training episodes do.
+    forest_env.reset(seed);
+    for (int step = 0; step < setup.params.maxNbActionsPerEval; ++step)
+      if (forest_env.step(policy(forest_env.observation())) != forest::Outcome::Running) break;
+    sum += forest_env.tpg_score();
+  }
+  EXPECT_DOUBLE_EQ(sum / 6, t.best_score());
+  EXPECT_DOUBLE_EQ(agent.provenance["validation"]["score"].get<double>(), t.best_score());
+
+  // Same agent at one thread, and after a checkpoint and resume.
+  const fs::path dir =
+      fs::temp_directory_path() / ("tpgx_validation_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  {
+    tpg::Trainer first(validating_setup(1));
+    for (int g = 0; g < 3; ++g) first.run_generation();
+    first.save_checkpoint(dir / "ck.cbor");
+  }
+  tpg::Trainer resumed(validating_setup(1));
+  resumed.load_checkpoint(dir / "ck.cbor");
+  tpg::Trainer resumed_at_3(validating_setup(1));
+  resumed_at_3.load_checkpoint(dir / "ck.cbor");
+  for (int g = 3; g < 6; ++g) resumed.run_generation();
+  EXPECT_EQ(tpg::agent_file_text(resumed.best_agent()), tpg::agent_file_text(agent));
+  // A checkpoint without validation is not one with it, but its population can start a
+  // validating run (validation never changes how a population evolves).
+  tpg::Trainer plain(tiny_setup(1));
+  EXPECT_THROW(plain.load_checkpoint(dir / "ck.cbor"), ConfigError);
+  for (int g = 0; g < 3; ++g) plain.run_generation();
+  EXPECT_EQ(plain.population().to_json(), resumed_at_3.population().to_json());
+  plain.save_checkpoint(dir / "plain.cbor");
+  tpg::Trainer curriculum(validating_setup(1));
+  curriculum.start_from_population(dir / "plain.cbor");
+  EXPECT_GT(curriculum.run_generation().validated, 0);
+  fs::remove_all(dir);
+}
+
 // Runs the real CLI; returns its exit status.
 int run_cli(const std::vector<std::string>& args, bool wait_for_it, pid_t* pid_out = nullptr) {
   const pid_t pid = ::fork();

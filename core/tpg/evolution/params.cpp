@@ -28,6 +28,8 @@ TrainParams train_params_from_json(const nlohmann::json& doc, const std::string&
   top.read("archivingProbability", p.archivingProbability, 0.0, 1.0);
   top.read("nbThreads", p.nbThreads, 0, 1024);
   top.read("doValidation", p.doValidation);
+  top.read("nbValidationEpisodes", p.nbValidationEpisodes, 1, 1 << 20);
+  top.read("nbValidatedRootsPerGeneration", p.nbValidatedRootsPerGeneration, 1, kBig);
   top.read("nbIterationsPerJob", p.nbIterationsPerJob, 1, kBig);
   JsonFields mutation = top.object("mutation");
   JsonFields tpg = mutation.object("tpg");
@@ -69,7 +71,7 @@ TrainParams load_train_params(const std::filesystem::path& path) {
 }
 
 nlohmann::json train_params_to_json(const TrainParams& p) {
-  return {
+  nlohmann::json j = {
       {"ratioDeletedRoots", p.ratioDeletedRoots},
       {"nbGenerations", p.nbGenerations},
       {"nbIterationsPerPolicyEvaluation", p.nbIterationsPerPolicyEvaluation},
@@ -104,6 +106,11 @@ nlohmann::json train_params_to_json(const TrainParams& p) {
           {"minConstValue", p.prog.minConstValue},
           {"maxConstValue", p.prog.maxConstValue},
           {"pNewProgram", p.prog.pNewProgram}}}}}};
+  if (p.doValidation) {
+    j["nbValidationEpisodes"] = p.nbValidationEpisodes;
+    j["nbValidatedRootsPerGeneration"] = p.nbValidatedRootsPerGeneration;
+  }
+  return j;
 }
 
 }  // namespace tpgx::tpg

@@ -45,7 +45,13 @@ struct TrainParams {
   int archiveSize = 50;
   double archivingProbability = 0.05;
   int nbThreads = 0;  // 0: hardware threads (never stored in agents: results do not depend on it)
+  // GEGELATI's switch: when true, the kept best root is chosen on validation forests (a fixed
+  // set derived from the run seed, never the training or evaluation forests) instead of by its
+  // training score. The two counts below are tpg-explain extensions that only matter then (and
+  // are only written then, so other runs' parameters read and write as before).
   bool doValidation = false;
+  int nbValidationEpisodes = 100;          // validation forests every candidate runs
+  int nbValidatedRootsPerGeneration = 10;  // best new roots (by training score) validated
   int nbIterationsPerJob = 1;  // accepted for compatibility (AdversarialLearningAgent only)
   TpgMutationParams tpg;
   ProgramMutationParams prog;

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <set>
 #include <thread>
 
+#include "core/tpg/agent_file.hpp"
 #include "core/tpg/compiled_agent.hpp"
 #include "core/tpg/decision.hpp"
 #include "core/util/atomic_file.hpp"
@@ -21,7 +23,8 @@ enum StreamTag : std::uint64_t {
   kInitStream = 1,
   kPopulateStream = 2,
   kEvalStream = 3,
-  kSeedStream = 4
+  kSeedStream = 4,
+  kValidationSeedStream = 5
 };
 
 // Collects the raw bids of one decision, for the archive.
@@ -45,7 +48,22 @@ struct JobResult {
   std::vector<std::vector<double>> observations;
   std::vector<std::vector<std::pair<std::uint32_t, double>>> bids;
 };
+// Runs `worker` on `threads` threads (the calling one included, never more threads than jobs);
+// each worker takes jobs from a shared counter, so results must be stored by job index.
+template <class Worker>
+void run_workers(int threads, std::size_t jobs, const Worker& worker) {
+  const int n = std::max(1, std::min<int>(threads, static_cast<int>(jobs)));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < n; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+}
 }  // namespace
+
+std::uint64_t validation_seed(std::uint64_t run_seed, int episode) {
+  return hash_seq({kValidationSeedStream, run_seed, static_cast<std::uint64_t>(episode)}) |
+         (1ULL << 63);
+}
 
 std::uint64_t training_seed(std::uint64_t run_seed, int generation, int iteration) {
   return hash_seq({kSeedStream, run_seed, static_cast<std::uint64_t>(generation),
@@ -72,6 +90,18 @@ GenerationReport Trainer::run_generation() {
   populate(population_, setup_.params, archive_, populate_rng);
   evaluate(report);
   decimate();
+  keep_best_by_training_score();
+  if (setup_.params.doValidation) validate(report);
+  report.best_ever = best_score();
+  report.nb_roots = static_cast<int>(population_.root_teams().size());
+  report.nb_teams = static_cast<int>(population_.graph.teams.size());
+  report.nb_programs = static_cast<int>(population_.graph.programs.size());
+  ++generation_;
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+void Trainer::keep_best_by_training_score() {
   // Keep the best root until a root scores strictly higher or it is removed.
   const auto roots = population_.root_teams();
   int kept = population_.team_of_uid(best_uid_);
@@ -87,13 +117,57 @@ GenerationReport Trainer::run_generation() {
     best_uid_ = population_.teams[static_cast<std::size_t>(kept)].uid;
     best_score_ = population_.teams[static_cast<std::size_t>(kept)].score();
   }
-  report.best_ever = best_score_;
-  report.nb_roots = static_cast<int>(population_.root_teams().size());
-  report.nb_teams = static_cast<int>(population_.graph.teams.size());
-  report.nb_programs = static_cast<int>(population_.graph.programs.size());
-  ++generation_;
-  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return report;
+}
+
+void Trainer::validate(GenerationReport& report) {
+  const TrainParams& p = setup_.params;
+  std::set<std::uint64_t> alive;
+  for (const TeamRecord& rec : population_.teams) alive.insert(rec.uid);
+  std::erase_if(validation_scores_, [&](const auto& entry) { return !alive.count(entry.first); });
+
+  std::vector<std::uint32_t> candidates;
+  for (std::uint32_t r : population_.root_teams()) {
+    const TeamRecord& rec = population_.teams[r];
+    if (rec.evaluations > 0 && !validation_scores_.count(rec.uid)) candidates.push_back(r);
+  }
+  std::stable_sort(candidates.begin(), candidates.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return population_.teams[a].score() > population_.teams[b].score();
+  });
+  if (candidates.size() > static_cast<std::size_t>(p.nbValidatedRootsPerGeneration))
+    candidates.resize(static_cast<std::size_t>(p.nbValidatedRootsPerGeneration));
+  if (candidates.empty()) return;
+
+  const std::size_t episodes = static_cast<std::size_t>(p.nbValidationEpisodes);
+  const CompiledAgent compiled = compile_agent(population_.graph);
+  std::vector<double> scores(candidates.size() * episodes);
+  std::atomic<std::size_t> next{0};
+  run_workers(setup_.threads, scores.size(), [&] {
+    auto env = setup_.make_environment();
+    DecisionState state(compiled);
+    for (std::size_t j = next++; j < scores.size(); j = next++) {
+      const VertexRef root{VertexRef::kTeam, candidates[j / episodes]};
+      env->reset(validation_seed(setup_.run_seed, static_cast<int>(j % episodes)));
+      bool done = false;
+      for (int step = 0; !done && step < p.maxNbActionsPerEval; ++step)
+        done = env->step(decide(compiled, state, root, env->observation()).action_id);
+      scores[j] = env->score();
+    }
+  });
+  // Candidates are in training-score order, so a tie goes to the better training score.
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    double sum = 0;
+    for (std::size_t e = 0; e < episodes; ++e) sum += scores[c * episodes + e];
+    const double mean = sum / static_cast<double>(episodes);
+    const TeamRecord& rec = population_.teams[candidates[c]];
+    validation_scores_[rec.uid] = mean;
+    if (mean > validated_best_score_) {
+      validated_best_score_ = mean;
+      validated_best_generation_ = generation_;
+      validated_best_record_ = rec;
+      validated_best_ = extract_policy(population_.graph, {VertexRef::kTeam, candidates[c]});
+    }
+  }
+  report.validated = static_cast<int>(candidates.size());
 }
 
 void Trainer::evaluate(GenerationReport& report) {
@@ -157,11 +231,7 @@ void Trainer::evaluate(GenerationReport& report) {
       out.steps = step;
     }
   };
-  const int threads = std::max(1, std::min<int>(setup_.threads, static_cast<int>(jobs.size())));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  run_workers(setup_.threads, jobs.size(), worker);
 
   // Combine in job order: scores, steps, archive records.
   std::vector<std::vector<double>> observations;
@@ -206,12 +276,28 @@ void Trainer::decimate() {
   population_.remove_teams(roots);
 }
 
+double Trainer::best_score() const {
+  return setup_.params.doValidation ? validated_best_score_ : best_score_;
+}
+
 Agent Trainer::best_agent() const {
+  if (setup_.params.doValidation) {
+    if (!validated_best_) throw std::runtime_error("no validated root yet");
+    Agent agent = with_provenance(*validated_best_, validated_best_record_);
+    agent.provenance["best_found_in_generation"] = validated_best_generation_;
+    agent.provenance["validation"] = {{"episodes", setup_.params.nbValidationEpisodes},
+                                      {"score", validated_best_score_},
+                                      {"seeds", "validation_seed(run_seed, episode)"}};
+    return agent;
+  }
   const int team = population_.team_of_uid(best_uid_);
   if (team < 0) throw std::runtime_error("no evaluated root yet");
-  Agent agent =
-      extract_policy(population_.graph, {VertexRef::kTeam, static_cast<std::uint32_t>(team)});
-  const TeamRecord& rec = population_.teams[static_cast<std::size_t>(team)];
+  return with_provenance(
+      extract_policy(population_.graph, {VertexRef::kTeam, static_cast<std::uint32_t>(team)}),
+      population_.teams[static_cast<std::size_t>(team)]);
+}
+
+Agent Trainer::with_provenance(Agent agent, const TeamRecord& rec) const {
   agent.provenance = {
       {"tool", "tpg-explain"},
       {"method", "tpg-evolution"},
@@ -226,6 +312,16 @@ Agent Trainer::best_agent() const {
   if (!initial_population_.is_null()) agent.provenance["initial_population"] = initial_population_;
   return agent;
 }
+
+namespace {
+nlohmann::json team_record_to_json(const TeamRecord& rec) {
+  return {{"uid", rec.uid}, {"score_sum", rec.score_sum}, {"evaluations", rec.evaluations}};
+}
+TeamRecord team_record_from_json(const nlohmann::json& j) {
+  return {j.at("uid").get<std::uint64_t>(), j.at("score_sum").get<double>(),
+          j.at("evaluations").get<int>()};
+}
+}  // namespace
 
 void Trainer::save_checkpoint(const std::filesystem::path& path) const {
   nlohmann::json j = {
@@ -242,17 +338,35 @@ void Trainer::save_checkpoint(const std::filesystem::path& path) const {
       {"best_generation", best_generation_},
   };
   if (!initial_population_.is_null()) j["initial_population"] = initial_population_;
+  if (setup_.params.doValidation) {
+    nlohmann::json scores = nlohmann::json::array();
+    for (const auto& [uid, score] : validation_scores_) scores.push_back({uid, score});
+    j["validation"] = {
+        {"scores", scores},
+        {"best_score", validated_best_score_},
+        {"best_generation", validated_best_generation_},
+        {"best_record", team_record_to_json(validated_best_record_)},
+        {"best_policy", validated_best_ ? agent_to_json(*validated_best_) : nlohmann::json()}};
+  }
   write_cbor_atomic(path, j);
 }
 
 namespace {
 // The checkpoint's parameters equal `wanted`, nbGenerations aside (a finished run can be continued
-// for more generations, and a curriculum stage may run its own number).
+// for more generations, and a curriculum stage may run its own number). A curriculum start also
+// ignores the validation settings: they choose which root is kept, never how the population
+// evolves.
 void check_same_params(const nlohmann::json& j, const TrainParams& wanted_params,
-                       const std::string& origin) {
+                       const std::string& origin, bool ignore_validation = false) {
   nlohmann::json saved = j.at("params"), wanted = train_params_to_json(wanted_params);
-  saved.erase("nbGenerations");
-  wanted.erase("nbGenerations");
+  std::vector<const char*> ignored = {"nbGenerations"};
+  if (ignore_validation)
+    ignored.insert(ignored.end(),
+                   {"doValidation", "nbValidationEpisodes", "nbValidatedRootsPerGeneration"});
+  for (const char* key : ignored) {
+    saved.erase(key);
+    wanted.erase(key);
+  }
   if (saved != wanted)
     throw ConfigError(origin +
                       ": field 'params': the checkpoint was written with other parameters");
@@ -287,6 +401,18 @@ void Trainer::load_checkpoint(const std::filesystem::path& path) {
     best_generation_ = j.at("best_generation").get<int>();
     initial_population_ =
         j.contains("initial_population") ? j["initial_population"] : nlohmann::json();
+    if (setup_.params.doValidation) {
+      const nlohmann::json& v = j.at("validation");
+      validation_scores_.clear();
+      for (const auto& entry : v.at("scores"))
+        validation_scores_[entry.at(0).get<std::uint64_t>()] = entry.at(1).get<double>();
+      validated_best_score_ = v.at("best_score").get<double>();
+      validated_best_generation_ = v.at("best_generation").get<int>();
+      validated_best_record_ = team_record_from_json(v.at("best_record"));
+      validated_best_.reset();
+      if (!v.at("best_policy").is_null())
+        validated_best_ = agent_from_json(v["best_policy"], origin + ": validation.best_policy");
+    }
   } catch (const nlohmann::json::exception& e) {
     throw ConfigError(origin + ": damaged checkpoint: " + e.what());
   }
@@ -298,7 +424,7 @@ void Trainer::start_from_population(const std::filesystem::path& other_checkpoin
   const std::string origin = other_checkpoint.string();
   const nlohmann::json j = read_checkpoint(origin);
   try {
-    check_same_params(j, setup_.params, origin);
+    check_same_params(j, setup_.params, origin, /*ignore_validation=*/true);
     Population pop = Population::from_json(j.at("population"));
     if (pop.graph.observation_size != population_.graph.observation_size ||
         pop.graph.actions.size() != population_.graph.actions.size())
@@ -311,6 +437,10 @@ void Trainer::start_from_population(const std::filesystem::path& other_checkpoin
     best_uid_ = 0;
     best_score_ = -1e300;
     best_generation_ = -1;
+    validation_scores_.clear();
+    validated_best_.reset();
+    validated_best_score_ = -1e300;
+    validated_best_generation_ = -1;
     initial_population_ = {{"run_seed", j.at("run_seed")},
                            {"generations", j.at("generation")},
                            {"environment", j.at("environment")}};

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -23,9 +24,10 @@ namespace tpgx::tpg {
 struct GenerationReport {
   int generation = 0;
   double best_score = 0, mean_score = 0, min_score = 0;  // over this generation's root teams
-  double best_ever = 0;                                  // the kept best root's score
-  std::uint64_t env_steps = 0;                           // environment steps this generation
-  double seconds = 0;                                    // wall time of this generation
+  double best_ever = 0;  // the kept best root's score (its validation score with doValidation)
+  int validated = 0;     // roots run on the validation forests this generation (doValidation)
+  std::uint64_t env_steps = 0;  // environment steps this generation
+  double seconds = 0;           // wall time of this generation
   int nb_roots = 0, nb_teams = 0, nb_programs = 0;
 };
 
@@ -40,6 +42,9 @@ struct TrainerSetup {
 // Seed of the forest seen in iteration `iteration` of `generation`: the top bit is set, so it
 // never falls in an evaluation range of small seeds (e.g. 0..99).
 std::uint64_t training_seed(std::uint64_t run_seed, int generation, int iteration);
+// Seed of validation forest `episode` (doValidation): the same in every generation, top bit set,
+// from another hash stream than the training seeds.
+std::uint64_t validation_seed(std::uint64_t run_seed, int episode);
 
 class Trainer {
  public:
@@ -51,7 +56,7 @@ class Trainer {
 
   // The kept best root's policy, with provenance.
   Agent best_agent() const;
-  double best_score() const { return best_score_; }
+  double best_score() const;  // the kept root's training (or, doValidation, validation) score
 
   // Checkpoint: the complete state (CBOR), written atomically.
   void save_checkpoint(const std::filesystem::path& path) const;
@@ -61,8 +66,8 @@ class Trainer {
   // Curriculum start, before the first generation: takes the population (teams and programs)
   // of another run's checkpoint, possibly trained on another environment or with another run
   // seed, with every score forgotten and an empty archive, so this run re-evaluates it on its
-  // own environment. The parameters must match (nbGenerations aside). The origin is recorded in
-  // this run's checkpoints and in the agent's provenance.
+  // own environment. The parameters must match (nbGenerations and the validation settings aside).
+  // The origin is recorded in this run's checkpoints and in the agent's provenance.
   void start_from_population(const std::filesystem::path& other_checkpoint);
 
   const Population& population() const { return population_; }
@@ -70,6 +75,11 @@ class Trainer {
  private:
   void evaluate(GenerationReport& report);
   void decimate();
+  void keep_best_by_training_score();
+  // doValidation: runs the best not yet validated roots on the validation forests and keeps the
+  // best validation score seen in the whole run.
+  void validate(GenerationReport& report);
+  Agent with_provenance(Agent policy, const TeamRecord& record) const;
 
   TrainerSetup setup_;
   Population population_;
@@ -79,6 +89,15 @@ class Trainer {
   double best_score_ = -1e300;
   int best_generation_ = -1;
   nlohmann::json initial_population_;  // null, or where start_from_population took it from
+
+  // doValidation state. A team never changes after it is made, so its validation score is
+  // computed once (kept while the team lives). The kept root's policy is copied when chosen: the
+  // root itself may leave the population later.
+  std::map<std::uint64_t, double> validation_scores_;  // by team uid
+  std::optional<Agent> validated_best_;
+  TeamRecord validated_best_record_;  // its training record when it was chosen
+  double validated_best_score_ = -1e300;
+  int validated_best_generation_ = -1;
 };
 
 }  // namespace tpgx::tpg
