@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
@@ -29,7 +31,8 @@ std::atomic<bool> g_stop{false};
 extern "C" void on_interrupt(int) { g_stop = true; }
 
 struct TrainOptions {
-  std::string env, params, output, checkpoint_dir, algo = "tpg", ppo_config, init_population;
+  std::string env, params, output, checkpoint_dir, algo = "tpg", ppo_config;
+  std::vector<std::string> init_population;  // one checkpoint, or several to merge
   std::uint64_t seed = 0, steps = 0;
   int generations = -1;
   int threads = 0;
@@ -93,8 +96,11 @@ int run_train(const TrainOptions& o) {
   }
   // A resumed run's checkpoint already holds the taken-over population (and says so).
   if (!o.init_population.empty() && !resumed) {
-    trainer.start_from_population(o.init_population);
-    std::cerr << "starting from the population of " << o.init_population << "\n";
+    trainer.start_from_populations({o.init_population.begin(), o.init_population.end()});
+    std::cerr << "starting from the population" << (o.init_population.size() > 1 ? "s" : "")
+              << " of";
+    for (const std::string& path : o.init_population) std::cerr << " " << path;
+    std::cerr << "\n";
   }
   if (!o.checkpoint_dir.empty()) std::filesystem::create_directories(o.checkpoint_dir);
 
@@ -227,7 +233,8 @@ void register_train_commands(CLI::App& app, Registry& registry) {
       ->add_option(
           "--init-population", t->init_population,
           "curriculum: start from the population of another run's checkpoint.cbor (any environment "
-          "or seed, same params), every score forgotten")
+          "or seed, same params), every score forgotten; several checkpoints are merged into one "
+          "population")
       ->check(CLI::ExistingFile);
   train->add_flag("--json", t->json, "one JSON object per generation on stdout");
 

@@ -6,23 +6,25 @@
 #
 #   FROM=CHECKPOINT SETUP=static100 examples/curriculum_agents.sh [CLI] [OUT_DIR]
 #
-# FROM (required): checkpoint.cbor of the run to start from (e.g. the improved protocol's
-#   build/improved/checkpoints/static50-1/checkpoint.cbor);
+# FROM: checkpoint.cbor of the run to start from (e.g. the improved protocol's
+#   build/improved/checkpoints/static50-1/checkpoint.cbor); empty: GEGELATI's random graph;
 # SETUP (default static100), SEEDS (default "1 2 3"), GENERATIONS (default 250),
-# THREADS (default: all cores; results do not depend on it), TAG (default: SETUP-curriculum).
+# THREADS (default: all cores; results do not depend on it), TAG (default: SETUP-curriculum),
+# PARAMS (default examples/params/study_best.json; examples/params/study_best_validation.json
+#   keeps each run's root by its own validation forests, docs/training.md).
 # Runs resume from their own checkpoints, so running again with a larger GENERATIONS continues
 # them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 CLI=${1:-build/cli/tpg-explain}
 OUT=${2:-build/curriculum}
-: "${FROM:?set FROM to the checkpoint.cbor to start from}"
+FROM=${FROM:-}
 SETUP=${SETUP:-static100}
 SEEDS=${SEEDS:-1 2 3}
 GENERATIONS=${GENERATIONS:-250}
 THREADS=${THREADS:-$(nproc)}
 TAG=${TAG:-$SETUP-curriculum}
-PARAMS=examples/params/study_best.json
+PARAMS=${PARAMS:-examples/params/study_best.json}
 mkdir -p "$OUT/agents" "$OUT/logs" "$OUT/checkpoints"
 
 best_seed=""; best_acc=-1
@@ -30,7 +32,7 @@ for seed in $SEEDS; do
   run="$TAG-$seed"
   start=$(date +%s)
   "$CLI" train --env "examples/envs/$SETUP.json" --params "$PARAMS" --seed "$seed" --threads "$THREADS" \
-    --generations "$GENERATIONS" --checkpoint "$OUT/checkpoints/$run" --resume --init-population "$FROM" \
+    --generations "$GENERATIONS" --checkpoint "$OUT/checkpoints/$run" --resume ${FROM:+--init-population "$FROM"} \
     -o "$OUT/agents/$run.json" --json > "$OUT/logs/$run.jsonl" 2> "$OUT/logs/$run.log"
   echo "$run: $(( $(date +%s) - start )) s, $THREADS threads" >> "$OUT/logs/wall_times.txt"
   "$CLI" eval "$OUT/agents/$run.json" --env "examples/envs/$SETUP.json" --seeds 1000..1099 \

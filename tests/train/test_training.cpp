@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <set>
 #include <thread>
 
 #include "core/forest/config.hpp"
@@ -146,6 +147,65 @@ TEST(Training, CurriculumStartsFromAnotherRunsPopulation) {
     EXPECT_NE(std::string(e.what()).find("'params'"), std::string::npos) << e.what();
   }
   EXPECT_THROW(a->start_from_population(dir / "static50.cbor"), ConfigError);
+  fs::remove_all(dir);
+}
+
+// Island-model merge: several runs' populations become one, every team and program kept with
+// its edges renumbered, each run recorded; as deterministic as any run.
+TEST(Training, MergedPopulationsKeepEveryTeamAndRecordEachOrigin) {
+  const fs::path dir = fs::temp_directory_path() / ("tpgx_merge_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::vector<tpg::Population> sources;
+  for (std::uint64_t seed : {3, 4}) {
+    tpg::Trainer t(tiny_setup(2, seed));
+    for (int g = 0; g < 2; ++g) t.run_generation();
+    t.save_checkpoint(dir / ("s" + std::to_string(seed) + ".cbor"));
+    sources.push_back(t.population());
+  }
+  const std::vector<fs::path> both = {dir / "s3.cbor", dir / "s4.cbor"};
+  auto merged_run = [&](int threads, int generations) {
+    tpg::TrainerSetup setup = tiny_setup_on("dynamic", 6);
+    setup.threads = threads;
+    auto t = std::make_unique<tpg::Trainer>(setup);
+    t->start_from_populations(both);
+    for (int g = 0; g < generations; ++g) t->run_generation();
+    return t;
+  };
+  auto start = merged_run(1, 0);
+  const tpg::Population& pop = start->population();
+  ASSERT_EQ(pop.graph.teams.size(), sources[0].graph.teams.size() + sources[1].graph.teams.size());
+  EXPECT_EQ(pop.graph.programs.size(),
+            sources[0].graph.programs.size() + sources[1].graph.programs.size());
+  EXPECT_EQ(pop.root_teams().size(),
+            sources[0].root_teams().size() + sources[1].root_teams().size());
+  // The second run's teams follow the first's, unchanged apart from their indices.
+  const std::size_t offset = sources[0].graph.teams.size();
+  const tpg::Agent second = tpg::extract_policy(
+      sources[1].graph, {tpg::VertexRef::kTeam, sources[1].root_teams().front()});
+  const tpg::Agent appended = tpg::extract_policy(
+      pop.graph, {tpg::VertexRef::kTeam,
+                  static_cast<std::uint32_t>(offset + sources[1].root_teams().front())});
+  EXPECT_TRUE(appended.same_graph(second));
+  std::set<std::uint64_t> uids;
+  for (const tpg::TeamRecord& rec : pop.teams) {
+    EXPECT_EQ(rec.evaluations, 0);
+    uids.insert(rec.uid);
+  }
+  EXPECT_EQ(uids.size(), pop.teams.size());
+
+  auto a = merged_run(1, 2);
+  const tpg::Agent agent = a->best_agent();
+  ASSERT_TRUE(agent.provenance["initial_population"].is_array());
+  EXPECT_EQ(agent.provenance["initial_population"][1]["run_seed"], 4);
+  EXPECT_EQ(tpg::agent_file_text(agent), tpg::agent_file_text(merged_run(2, 2)->best_agent()));
+
+  // Populations of another shape are refused, naming the file.
+  tpg::Population odd = sources[1];
+  odd.graph.nb_registers += 1;
+  EXPECT_THROW(tpg::Population(sources[0]).append(odd), ConfigError);
+  tpg::Trainer twice(tiny_setup(1));
+  twice.run_generation();
+  EXPECT_THROW(twice.start_from_populations(both), ConfigError);
   fs::remove_all(dir);
 }
 

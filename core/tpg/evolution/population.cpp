@@ -4,6 +4,7 @@
 #include <set>
 
 #include "core/tpg/agent_file.hpp"
+#include "core/util/json_config.hpp"
 
 namespace tpgx::tpg {
 
@@ -47,6 +48,26 @@ int Population::team_of_uid(std::uint64_t uid) const {
   for (std::size_t i = 0; i < teams.size(); ++i)
     if (teams[i].uid == uid) return static_cast<int>(i);
   return -1;
+}
+
+void Population::append(const Population& other) {
+  const Agent& o = other.graph;
+  if (o.instruction_names != graph.instruction_names || o.nb_registers != graph.nb_registers ||
+      o.nb_constants != graph.nb_constants || o.observation_size != graph.observation_size ||
+      o.actions != graph.actions)
+    throw ConfigError(
+        "populations to merge differ in instruction set, registers, constants, observation size "
+        "or actions");
+  const auto team_offset = static_cast<std::uint32_t>(graph.teams.size());
+  const auto program_offset = static_cast<std::uint32_t>(graph.programs.size());
+  for (const Program& prog : o.programs) add_program(prog);
+  for (Team team : o.teams) {
+    for (Edge& e : team.edges) {
+      e.program += program_offset;
+      if (e.destination.is_team()) e.destination.index += team_offset;
+    }
+    add_team(std::move(team));
+  }
 }
 
 void Population::remove_teams(const std::vector<std::uint32_t>& doomed) {

@@ -35,6 +35,11 @@ struct Population {
   // Removes the given teams, then every program no edge uses; keeps relative order.
   void remove_teams(const std::vector<std::uint32_t>& teams_to_remove);
   int team_of_uid(std::uint64_t uid) const;  // -1 when gone
+  // Appends another population's teams and programs after this one's (its edges renumbered),
+  // each with a new uid and an empty score record: an island-model merge of independent runs.
+  // Throws tpgx::ConfigError when instruction set, registers, constants, observation size or
+  // action vertices differ.
+  void append(const Population& other);
 
   nlohmann::json to_json() const;
   static Population from_json(const nlohmann::json& j);

@@ -419,34 +419,52 @@ void Trainer::load_checkpoint(const std::filesystem::path& path) {
 }
 
 void Trainer::start_from_population(const std::filesystem::path& other_checkpoint) {
+  start_from_populations({other_checkpoint});
+}
+
+void Trainer::start_from_populations(const std::vector<std::filesystem::path>& checkpoints) {
   if (generation_ != 0)
     throw ConfigError("a population can only be taken over before the first generation");
-  const std::string origin = other_checkpoint.string();
-  const nlohmann::json j = read_checkpoint(origin);
-  try {
-    check_same_params(j, setup_.params, origin, /*ignore_validation=*/true);
-    Population pop = Population::from_json(j.at("population"));
-    if (pop.graph.observation_size != population_.graph.observation_size ||
-        pop.graph.actions.size() != population_.graph.actions.size())
-      throw ConfigError(origin +
-                        ": field 'population': its observation size or action count differs from "
-                        "this environment's");
-    for (TeamRecord& rec : pop.teams) rec = TeamRecord{rec.uid, 0.0, 0};
-    population_ = std::move(pop);
-    archive_ = Archive(static_cast<std::size_t>(setup_.params.archiveSize));
-    best_uid_ = 0;
-    best_score_ = -1e300;
-    best_generation_ = -1;
-    validation_scores_.clear();
-    validated_best_.reset();
-    validated_best_score_ = -1e300;
-    validated_best_generation_ = -1;
-    initial_population_ = {{"run_seed", j.at("run_seed")},
-                           {"generations", j.at("generation")},
-                           {"environment", j.at("environment")}};
-  } catch (const nlohmann::json::exception& e) {
-    throw ConfigError(origin + ": damaged checkpoint: " + e.what());
+  if (checkpoints.empty()) throw ConfigError("no population to start from");
+  Population merged;
+  nlohmann::json origins = nlohmann::json::array();
+  for (std::size_t k = 0; k < checkpoints.size(); ++k) {
+    const std::string origin = checkpoints[k].string();
+    const nlohmann::json j = read_checkpoint(origin);
+    try {
+      check_same_params(j, setup_.params, origin, /*ignore_validation=*/true);
+      Population pop = Population::from_json(j.at("population"));
+      if (pop.graph.observation_size != population_.graph.observation_size ||
+          pop.graph.actions.size() != population_.graph.actions.size())
+        throw ConfigError(origin +
+                          ": field 'population': its observation size or action count differs "
+                          "from this environment's");
+      for (TeamRecord& rec : pop.teams) rec = TeamRecord{rec.uid, 0.0, 0};
+      if (k == 0)
+        merged = std::move(pop);
+      else
+        merged.append(pop);
+      origins.push_back({{"run_seed", j.at("run_seed")},
+                         {"generations", j.at("generation")},
+                         {"environment", j.at("environment")}});
+    } catch (const nlohmann::json::exception& e) {
+      throw ConfigError(origin + ": damaged checkpoint: " + e.what());
+    } catch (const ConfigError& e) {
+      if (std::string(e.what()).rfind(origin, 0) == 0) throw;  // already names the file
+      throw ConfigError(origin + ": field 'population': " + e.what());
+    }
   }
+  population_ = std::move(merged);
+  archive_ = Archive(static_cast<std::size_t>(setup_.params.archiveSize));
+  best_uid_ = 0;
+  best_score_ = -1e300;
+  best_generation_ = -1;
+  validation_scores_.clear();
+  validated_best_.reset();
+  validated_best_score_ = -1e300;
+  validated_best_generation_ = -1;
+  // One origin is recorded as an object (as before merges existed), several as an array.
+  initial_population_ = origins.size() == 1 ? origins[0] : origins;
 }
 
 }  // namespace tpgx::tpg

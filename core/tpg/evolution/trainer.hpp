@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -69,6 +70,9 @@ class Trainer {
   // own environment. The parameters must match (nbGenerations and the validation settings aside).
   // The origin is recorded in this run's checkpoints and in the agent's provenance.
   void start_from_population(const std::filesystem::path& other_checkpoint);
+  // The same from several runs' checkpoints at once (an island-model merge): the first
+  // population, then each further one appended (Population::append), all scores forgotten.
+  void start_from_populations(const std::vector<std::filesystem::path>& checkpoints);
 
   const Population& population() const { return population_; }
 
