@@ -7,7 +7,8 @@
 #   FROM=CHECKPOINT SETUP=static100 examples/curriculum_agents.sh [CLI] [OUT_DIR]
 #
 # FROM: checkpoint.cbor of the run to start from (e.g. the improved protocol's
-#   build/improved/checkpoints/static50-1/checkpoint.cbor); empty: GEGELATI's random graph;
+#   build/improved/checkpoints/static50-1/checkpoint.cbor), or several separated by spaces to
+#   merge their populations (island model, docs/training.md); empty: GEGELATI's random graph;
 # SETUP (default static100), SEEDS (default "1 2 3"), GENERATIONS (default 250),
 # THREADS (default: all cores; results do not depend on it), TAG (default: SETUP-curriculum),
 # PARAMS (default examples/params/study_best.json; examples/params/study_best_validation.json
@@ -18,7 +19,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 CLI=${1:-build/cli/tpg-explain}
 OUT=${2:-build/curriculum}
-FROM=${FROM:-}
+read -r -a FROM_LIST <<< "${FROM:-}"
+INIT=()
+[ ${#FROM_LIST[@]} -gt 0 ] && INIT=(--init-population "${FROM_LIST[@]}")
 SETUP=${SETUP:-static100}
 SEEDS=${SEEDS:-1 2 3}
 GENERATIONS=${GENERATIONS:-250}
@@ -32,7 +35,7 @@ for seed in $SEEDS; do
   run="$TAG-$seed"
   start=$(date +%s)
   "$CLI" train --env "examples/envs/$SETUP.json" --params "$PARAMS" --seed "$seed" --threads "$THREADS" \
-    --generations "$GENERATIONS" --checkpoint "$OUT/checkpoints/$run" --resume ${FROM:+--init-population "$FROM"} \
+    --generations "$GENERATIONS" --checkpoint "$OUT/checkpoints/$run" --resume "${INIT[@]}" \
     -o "$OUT/agents/$run.json" --json > "$OUT/logs/$run.jsonl" 2> "$OUT/logs/$run.log"
   echo "$run: $(( $(date +%s) - start )) s, $THREADS threads" >> "$OUT/logs/wall_times.txt"
   "$CLI" eval "$OUT/agents/$run.json" --env "examples/envs/$SETUP.json" --seeds 1000..1099 \
