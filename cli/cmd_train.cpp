@@ -150,8 +150,9 @@ int run_train(const TrainOptions& o) {
   }
   const tpg::Agent agent = trainer.best_agent();
   tpg::save_agent(agent, o.output);
-  std::cerr << "wrote " << o.output << ": score " << trainer.best_score() << ", "
-            << agent.teams.size() << " teams, " << agent.programs.size() << " programs\n";
+  std::cerr << "wrote " << o.output << (params.doValidation ? ": validation score " : ": score ")
+            << trainer.best_score() << ", " << agent.teams.size() << " teams, "
+            << agent.programs.size() << " programs\n";
   return kOk;
 }
 

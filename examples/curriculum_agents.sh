@@ -2,7 +2,7 @@
 # The curriculum protocol (docs/results.md, "curriculum" rows): train on SETUP starting from the
 # population of an earlier run's checkpoint (`train --init-population`, docs/training.md) instead
 # of a random graph, for several run seeds; keep the run with the best accuracy on VALIDATION
-# forests 1000..1099 (never the evaluation seeds) and evaluate it on the study's forests 0..99.
+# forests (VALIDATION_SEEDS, never the evaluation seeds) and evaluate it on the study's forests 0..99.
 #
 #   FROM=CHECKPOINT SETUP=static100 examples/curriculum_agents.sh [CLI] [OUT_DIR]
 #
@@ -12,7 +12,8 @@
 # SETUP (default static100), SEEDS (default "1 2 3"), GENERATIONS (default 250),
 # THREADS (default: all cores; results do not depend on it), TAG (default: SETUP-curriculum),
 # PARAMS (default examples/params/study_best.json; examples/params/study_best_validation.json
-#   keeps each run's root by its own validation forests, docs/training.md).
+#   keeps each run's root by its own validation forests, docs/training.md),
+# VALIDATION_SEEDS (default 1000..1099): the forests that choose among the runs.
 # Runs resume from their own checkpoints, so running again with a larger GENERATIONS continues
 # them.
 set -euo pipefail
@@ -27,6 +28,7 @@ SEEDS=${SEEDS:-1 2 3}
 GENERATIONS=${GENERATIONS:-250}
 THREADS=${THREADS:-$(nproc)}
 TAG=${TAG:-$SETUP-curriculum}
+VALIDATION_SEEDS=${VALIDATION_SEEDS:-1000..1099}
 PARAMS=${PARAMS:-examples/params/study_best.json}
 mkdir -p "$OUT/agents" "$OUT/logs" "$OUT/checkpoints"
 
@@ -38,7 +40,7 @@ for seed in $SEEDS; do
     --generations "$GENERATIONS" --checkpoint "$OUT/checkpoints/$run" --resume "${INIT[@]}" \
     -o "$OUT/agents/$run.json" --json > "$OUT/logs/$run.jsonl" 2> "$OUT/logs/$run.log"
   echo "$run: $(( $(date +%s) - start )) s, $THREADS threads" >> "$OUT/logs/wall_times.txt"
-  "$CLI" eval "$OUT/agents/$run.json" --env "examples/envs/$SETUP.json" --seeds 1000..1099 \
+  "$CLI" eval "$OUT/agents/$run.json" --env "examples/envs/$SETUP.json" --seeds "$VALIDATION_SEEDS" \
     > "$OUT/logs/$run.validation.txt"
   acc=$(tail -n 1 "$OUT/logs/$run.validation.txt" | awk '{print $2+0}')
   echo "$run: validation accuracy $acc%" | tee -a "$OUT/logs/selection.txt" >&2
