@@ -336,6 +336,19 @@ TEST(Training, CliCurriculumStartsFromAnotherRunsCheckpoint) {
               true),
       2);
   EXPECT_FALSE(fs::exists(dir / "bad.json"));
+  // Two checkpoints after one --init-population are merged, with validation switched on.
+  p.tpg.nbRoots = 40;
+  p.doValidation = true;
+  p.nbValidationEpisodes = 3;
+  write_file_atomic(dir / "validating.json", tpg::train_params_to_json(p).dump());
+  ASSERT_EQ(run_cli({"train", "--env", envs + "dynamic.json", "--params",
+                     (dir / "validating.json").string(), "--seed", "7", "--init-population", from,
+                     from, "-o", (dir / "merged.json").string()},
+                    true),
+            0);
+  const tpg::Agent merged = tpg::load_agent(dir / "merged.json");
+  ASSERT_EQ(merged.provenance["initial_population"].size(), 2u);
+  EXPECT_EQ(merged.provenance["validation"]["episodes"], 3);
   fs::remove_all(dir);
 }
 
