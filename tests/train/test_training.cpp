@@ -14,6 +14,7 @@
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/evolution/trainer.hpp"
 #include "core/train/forest_task.hpp"
+#include "core/train/root_selection.hpp"
 #include "core/util/atomic_file.hpp"
 #include "core/util/json_config.hpp"
 
@@ -349,6 +350,61 @@ TEST(Training, CliCurriculumStartsFromAnotherRunsCheckpoint) {
   const tpg::Agent merged = tpg::load_agent(dir / "merged.json");
   ASSERT_EQ(merged.provenance["initial_population"].size(), 2u);
   EXPECT_EQ(merged.provenance["validation"]["episodes"], 3);
+  fs::remove_all(dir);
+}
+
+// Choosing on held-out forests: every root of a checkpoint evaluated on the same forests, the
+// ranking in order, the saved policy the first one's; the CLI writes it with its provenance.
+TEST(Training, SelectRootRanksEveryRootOnTheSelectionForests) {
+  const fs::path dir = fs::temp_directory_path() / ("tpgx_select_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    tpg::Trainer t(tiny_setup(2));
+    for (int g = 0; g < 3; ++g) t.run_generation();
+    t.save_checkpoint(dir / "ck.cbor");
+  }
+  const tpg::CheckpointContents ck = tpg::read_checkpoint_contents(dir / "ck.cbor");
+  EXPECT_EQ(ck.header.at("generation"), 3);
+  EXPECT_FALSE(ck.header.contains("population"));
+  const forest::ForestConfig env =
+      forest::load_forest_config(std::string(TPGX_SOURCE_DIR) + "/examples/envs/static50.json");
+  const train::RootSelection sel = train::select_root(ck.population, env, 5000, 5009, 2);
+  ASSERT_GE(sel.ranking.size(), 2u);
+  for (std::size_t i = 1; i < sel.ranking.size(); ++i) {
+    const auto& a = sel.ranking[i - 1];
+    const auto& b = sel.ranking[i];
+    EXPECT_TRUE(a.accuracy > b.accuracy ||
+                (a.accuracy == b.accuracy && a.mean_final_y >= b.mean_final_y));
+  }
+  EXPECT_TRUE(sel.best.same_graph(
+      tpg::extract_policy(ck.population.graph, {tpg::VertexRef::kTeam, sel.ranking.front().team})));
+  // Each figure is that root's own evaluation on the forests.
+  for (std::size_t i : {std::size_t{0}, sel.ranking.size() - 1}) {
+    const tpg::Agent policy =
+        tpg::extract_policy(ck.population.graph, {tpg::VertexRef::kTeam, sel.ranking[i].team});
+    const train::EvalSummary s = train::evaluate(env, 5000, 5009, train::agent_policy(policy), 1);
+    EXPECT_DOUBLE_EQ(s.accuracy, sel.ranking[i].accuracy);
+    EXPECT_DOUBLE_EQ(s.mean_final_y, sel.ranking[i].mean_final_y);
+  }
+
+  const std::string envs = std::string(TPGX_SOURCE_DIR) + "/examples/envs/";
+  ASSERT_EQ(run_cli({"select", (dir / "ck.cbor").string(), "--env", envs + "static50.json",
+                     "--seeds", "5000..5009", "-o", (dir / "chosen.json").string()},
+                    true),
+            0);
+  const tpg::Agent chosen = tpg::load_agent(dir / "chosen.json");
+  EXPECT_TRUE(chosen.same_graph(sel.best));
+  EXPECT_EQ(chosen.provenance["run_seed"], 3);
+  EXPECT_EQ(chosen.provenance["selection"]["seeds"], nlohmann::json({5000, 5009}));
+  EXPECT_DOUBLE_EQ(chosen.provenance["selection"]["accuracy"].get<double>(),
+                   sel.ranking.front().accuracy);
+  // Not a checkpoint: exit 2, nothing written.
+  EXPECT_EQ(run_cli({"select", envs + "static50.json", "--env", envs + "static50.json", "-o",
+                     (dir / "bad.json").string()},
+                    true),
+            2);
+  EXPECT_FALSE(fs::exists(dir / "bad.json"));
   fs::remove_all(dir);
 }
 

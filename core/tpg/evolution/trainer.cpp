@@ -382,6 +382,19 @@ nlohmann::json read_checkpoint(const std::string& origin) {
 }
 }  // namespace
 
+CheckpointContents read_checkpoint_contents(const std::filesystem::path& path) {
+  const std::string origin = path.string();
+  nlohmann::json j = read_checkpoint(origin);
+  try {
+    CheckpointContents c{Population::from_json(j.at("population")), std::move(j)};
+    c.header.erase("population");
+    c.header.erase("archive");
+    return c;
+  } catch (const nlohmann::json::exception& e) {
+    throw ConfigError(origin + ": damaged checkpoint: " + e.what());
+  }
+}
+
 void Trainer::load_checkpoint(const std::filesystem::path& path) {
   const std::string origin = path.string();
   const nlohmann::json j = read_checkpoint(origin);

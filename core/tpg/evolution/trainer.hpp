@@ -47,6 +47,15 @@ std::uint64_t training_seed(std::uint64_t run_seed, int generation, int iteratio
 // from another hash stream than the training seeds.
 std::uint64_t validation_seed(std::uint64_t run_seed, int episode);
 
+// A checkpoint opened for inspection, without resuming its run: the population and the header
+// fields (format, version, run_seed, params, environment, generation, ...; population and
+// archive left out). Throws tpgx::ConfigError naming the file.
+struct CheckpointContents {
+  Population population;
+  nlohmann::json header;
+};
+CheckpointContents read_checkpoint_contents(const std::filesystem::path& path);
+
 class Trainer {
  public:
   explicit Trainer(TrainerSetup setup);
