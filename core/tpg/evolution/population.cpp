@@ -70,9 +70,9 @@ void Population::append(const Population& other) {
   }
 }
 
-void Population::remove_teams(const std::vector<std::uint32_t>& doomed) {
+void Population::remove_teams(const std::vector<std::uint32_t>& teams_to_remove) {
   std::vector<char> remove(graph.teams.size(), 0);
-  for (std::uint32_t t : doomed) remove[t] = 1;
+  for (std::uint32_t t : teams_to_remove) remove[t] = 1;
   std::vector<std::uint32_t> team_map(graph.teams.size(), UINT32_MAX);
   std::vector<Team> kept_teams;
   std::vector<TeamRecord> kept_records;

@@ -92,7 +92,7 @@ class Trainer {
   // doValidation: runs the best not yet validated roots on the validation forests and keeps the
   // best validation score seen in the whole run.
   void validate(GenerationReport& report);
-  Agent with_provenance(Agent policy, const TeamRecord& record) const;
+  Agent with_provenance(Agent agent, const TeamRecord& rec) const;
 
   TrainerSetup setup_;
   Population population_;
