@@ -14,5 +14,6 @@ target_sources(tpgx_tpg PRIVATE
   evolution/program_mutation.cpp
   evolution/archive.cpp
   evolution/population.cpp
-  evolution/trainer.cpp)
+  evolution/trainer.cpp
+  evolution/trainer_checkpoint.cpp)
 target_link_libraries(tpgx_tpg PUBLIC Threads::Threads)
