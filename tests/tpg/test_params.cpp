@@ -84,6 +84,12 @@ TEST(Params, ValidationKeysOnlyWithDoValidation) {
   EXPECT_EQ(rest, study_json);
   EXPECT_NE(error_of(R"({"nbValidationEpisodes": 0})").find("'nbValidationEpisodes'"),
             std::string::npos);
+  // The bundled dynamic agent's setting: the same with twice the population.
+  TrainParams doubled = load_train_params(std::string(TPGX_SOURCE_DIR) +
+                                          "/examples/params/study_best_validation_576_roots.json");
+  EXPECT_EQ(doubled.tpg.nbRoots, 576);
+  doubled.tpg.nbRoots = p.tpg.nbRoots;
+  EXPECT_EQ(train_params_to_json(doubled), written);
 }
 
 }  // namespace
