@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
-#include <thread>
 
 #include "cli/command.hpp"
 #include "core/forest/config.hpp"
@@ -49,9 +48,7 @@ int run_select(const SelectOptions& o) {
     std::cerr << "note: --seeds " << o.seeds
               << " overlaps the study's evaluation forests 0..99; a choice made on them makes "
                  "their evaluation optimistic\n";
-  const int threads = o.threads > 0
-                          ? o.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = worker_threads(o.threads);
   const bool tty = ::isatty(STDERR_FILENO);
   const train::RootSelection sel =
       train::select_root(ck.population, env, seeds.first, seeds.last, threads,
@@ -65,17 +62,7 @@ int run_select(const SelectOptions& o) {
   const train::RootCandidate& best = sel.ranking.front();
 
   tpg::Agent agent = sel.best;
-  const nlohmann::json& h = ck.header;
-  agent.provenance = {{"tool", "tpg-explain"},
-                      {"method", "tpg-evolution"},
-                      {"run_seed", h.at("run_seed")},
-                      {"params", h.at("params")},
-                      {"environment", h.at("environment")},
-                      {"generations_run", h.at("generation")},
-                      {"score", best.training_score},
-                      {"evaluations", best.evaluations}};
-  if (h.contains("initial_population"))
-    agent.provenance["initial_population"] = h["initial_population"];
+  agent.provenance = tpg::run_provenance(ck.header, ck.population.teams[best.team]);
   agent.provenance["selection"] = {{"rule", "best accuracy of every root, then distance"},
                                    {"seeds", {seeds.first, seeds.last}},
                                    {"environment", forest::forest_config_to_json(env)},
@@ -100,7 +87,7 @@ int run_select(const SelectOptions& o) {
     return kOk;
   }
   std::printf("%zu roots of generation %d on %llu forests (seeds %llu..%llu); the best %zu:\n",
-              sel.ranking.size(), h.at("generation").get<int>(),
+              sel.ranking.size(), ck.header.at("generation").get<int>(),
               static_cast<unsigned long long>(seeds.count()),
               static_cast<unsigned long long>(seeds.first),
               static_cast<unsigned long long>(seeds.last), shown);

@@ -10,7 +10,6 @@
 #include <iostream>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "cli/agent_input.hpp"
@@ -76,8 +75,7 @@ int run_train(const TrainOptions& o) {
   setup.params = params;
   setup.make_environment = train::forest_environment_factory(env);
   setup.run_seed = o.seed;
-  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  setup.threads = o.threads > 0 ? o.threads : (params.nbThreads > 0 ? params.nbThreads : hw);
+  setup.threads = worker_threads(o.threads > 0 ? o.threads : params.nbThreads);
   setup.environment_description = forest::forest_config_to_json(env);
   tpg::Trainer trainer(setup);
 
@@ -178,9 +176,7 @@ train::PolicyFactory eval_policy(const EvalOptions& o, const forest::ForestConfi
 int run_eval(const EvalOptions& o) {
   const forest::ForestConfig env = forest::load_forest_config(o.env);
   const SeedRange seeds = parse_seed_range(o.seeds, "--seeds");
-  const int threads = o.threads > 0
-                          ? o.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = worker_threads(o.threads);
   const train::EvalSummary s =
       train::evaluate(env, seeds.first, seeds.last, eval_policy(o, env), threads);
   if (!o.episodes_csv.empty()) {

@@ -3,11 +3,19 @@
 // that adds its CLI11 subcommand(s) and the function to run when chosen. main.cpp lists them.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <functional>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace tpgx::cli {
+
+// The worker threads for a --threads value: `requested` when positive, else every core.
+inline int worker_threads(int requested) {
+  return requested > 0 ? requested
+                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
 
 // Exit statuses a script can test.
 enum ExitCode : int {

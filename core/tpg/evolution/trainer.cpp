@@ -292,20 +292,32 @@ Agent Trainer::best_agent() const {
       population_.teams[static_cast<std::size_t>(team)]);
 }
 
+nlohmann::json Trainer::run_identity() const {
+  nlohmann::json run = {{"run_seed", setup_.run_seed},
+                        {"params", train_params_to_json(setup_.params)},
+                        {"environment", setup_.environment_description},
+                        {"generation", generation_}};
+  if (!initial_population_.is_null()) run["initial_population"] = initial_population_;
+  return run;
+}
+
 Agent Trainer::with_provenance(Agent agent, const TeamRecord& rec) const {
-  agent.provenance = {
-      {"tool", "tpg-explain"},
-      {"method", "tpg-evolution"},
-      {"run_seed", setup_.run_seed},
-      {"params", train_params_to_json(setup_.params)},
-      {"environment", setup_.environment_description},
-      {"generations_run", generation_},
-      {"best_found_in_generation", best_generation_},
-      {"score", rec.score()},
-      {"evaluations", rec.evaluations},
-  };
-  if (!initial_population_.is_null()) agent.provenance["initial_population"] = initial_population_;
+  agent.provenance = run_provenance(run_identity(), rec);
+  agent.provenance["best_found_in_generation"] = best_generation_;
   return agent;
+}
+
+nlohmann::json run_provenance(const nlohmann::json& run, const TeamRecord& root) {
+  nlohmann::json p = {{"tool", "tpg-explain"},
+                      {"method", "tpg-evolution"},
+                      {"run_seed", run.at("run_seed")},
+                      {"params", run.at("params")},
+                      {"environment", run.at("environment")},
+                      {"generations_run", run.at("generation")},
+                      {"score", root.score()},
+                      {"evaluations", root.evaluations}};
+  if (run.contains("initial_population")) p["initial_population"] = run["initial_population"];
+  return p;
 }
 
 }  // namespace tpgx::tpg

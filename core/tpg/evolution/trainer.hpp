@@ -56,6 +56,11 @@ struct CheckpointContents {
 };
 CheckpointContents read_checkpoint_contents(const std::filesystem::path& path);
 
+// The provenance of a policy taken from a run (docs/agent-format.md): tool and method, the run's
+// identity as a checkpoint header holds it (run_seed, params, environment, generation, and
+// initial_population when present) and the root's training record (score, evaluations).
+nlohmann::json run_provenance(const nlohmann::json& run, const TeamRecord& root);
+
 class Trainer {
  public:
   explicit Trainer(TrainerSetup setup);
@@ -93,6 +98,9 @@ class Trainer {
   // best validation score seen in the whole run.
   void validate(GenerationReport& report);
   Agent with_provenance(Agent agent, const TeamRecord& rec) const;
+  // run_seed, params, environment, generation and initial_population (when set): what
+  // checkpoints start with and provenance repeats.
+  nlohmann::json run_identity() const;
 
   TrainerSetup setup_;
   Population population_;

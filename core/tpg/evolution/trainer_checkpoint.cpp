@@ -26,20 +26,14 @@ TeamRecord team_record_from_json(const nlohmann::json& j) {
 }  // namespace
 
 void Trainer::save_checkpoint(const std::filesystem::path& path) const {
-  nlohmann::json j = {
-      {"format", kCheckpointFormat},
-      {"version", kCheckpointVersion},
-      {"run_seed", setup_.run_seed},
-      {"params", train_params_to_json(setup_.params)},
-      {"environment", setup_.environment_description},
-      {"generation", generation_},
-      {"population", population_.to_json()},
-      {"archive", archive_.to_json()},
-      {"best_uid", best_uid_},
-      {"best_score", best_score_},
-      {"best_generation", best_generation_},
-  };
-  if (!initial_population_.is_null()) j["initial_population"] = initial_population_;
+  nlohmann::json j = run_identity();
+  j.update(nlohmann::json{{"format", kCheckpointFormat},
+                          {"version", kCheckpointVersion},
+                          {"population", population_.to_json()},
+                          {"archive", archive_.to_json()},
+                          {"best_uid", best_uid_},
+                          {"best_score", best_score_},
+                          {"best_generation", best_generation_}});
   if (setup_.params.doValidation) {
     nlohmann::json scores = nlohmann::json::array();
     for (const auto& [uid, score] : validation_scores_) scores.push_back({uid, score});
