@@ -30,7 +30,7 @@ std::atomic<bool> g_stop{false};
 extern "C" void on_interrupt(int) { g_stop = true; }
 
 struct TrainOptions {
-  std::string env, params, output, checkpoint_dir, algo = "tpg", ppo_config;
+  std::string env, params, output, checkpoint_dir, algo = "tpg", ppo_config, curve;
   std::vector<std::string> init_population;  // one checkpoint, or several to merge
   std::uint64_t seed = 0, steps = 0;
   int generations = -1;
@@ -52,6 +52,7 @@ int run_train(const TrainOptions& o) {
     r.config = o.ppo_config;
     r.output = o.output;
     r.checkpoint_dir = o.checkpoint_dir;
+    r.curve = o.curve;
     r.steps = o.steps;
     r.seed = o.seed;
     r.threads = o.threads;
@@ -234,6 +235,9 @@ void register_train_commands(CLI::App& app, Registry& registry) {
           "population")
       ->check(CLI::ExistingFile);
   train->add_flag("--json", t->json, "one JSON object per generation on stdout");
+  train->add_option("--curve", t->curve,
+                    "learning curve CSV: evaluation accuracy against environment steps, rewritten "
+                    "after every evaluation (--algo ppo: the config's eval_every/eval_episodes)");
 
   auto e = std::make_shared<EvalOptions>();
   CLI::App* eval = registry.add(app, "eval", "The study's metrics of an agent over a seed range",

@@ -13,6 +13,7 @@
 #include "core/ppo/config.hpp"
 #include "core/ppo/model.hpp"
 #include "core/ppo/trainer.hpp"
+#include "core/train/learning_curve.hpp"
 #include "core/util/json_config.hpp"
 
 namespace tpgx::cli {
@@ -51,6 +52,15 @@ int run_ppo_training(const PpoTrainRequest& q) {
     throw ConfigError("--resume: needs --checkpoint DIR");
   }
 
+  const std::string eval_seeds = "0.." + std::to_string(config.eval_episodes - 1);
+  train::LearningCurve curve;
+  if (!q.curve.empty()) {
+    if (config.eval_every <= 0)
+      throw ConfigError("--curve: the PPO config's eval_every is 0, so there is nothing to draw");
+    curve = train::resume_learning_curve(q.curve, "ppo", eval_seeds, trainer.updates());
+  }
+  const double wall_before = curve.points.empty() ? 0 : curve.points.back().wall_seconds;
+
   g_ppo_stop = false;
   std::signal(SIGINT, on_ppo_interrupt);
   std::signal(SIGTERM, on_ppo_interrupt);
@@ -73,6 +83,10 @@ int run_ppo_training(const PpoTrainRequest& q) {
     }
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!q.curve.empty() && config.eval_every > 0 && (r.update % config.eval_every == 0 || last)) {
+      curve.points.push_back({r.update, r.steps, wall_before + elapsed, accuracy, distance});
+      train::write_learning_curve(q.curve, curve);
+    }
     const double rate = r.rollout_seconds + r.train_seconds > 0
                             ? per_update / (r.rollout_seconds + r.train_seconds)
                             : 0;

@@ -9,8 +9,9 @@ namespace tpgx::cli {
 
 struct PpoTrainRequest {
   std::string env, config, output, checkpoint_dir;  // config empty: SB3 defaults
-  std::uint64_t steps = 0, seed = 0;                // steps: total environment steps (required)
-  int threads = 0;                                  // 0: min(2, cores); PPO uses at most 2
+  std::string curve;  // learning curve CSV (core/train/learning_curve.hpp); empty: none
+  std::uint64_t steps = 0, seed = 0;  // steps: total environment steps (required)
+  int threads = 0;                    // 0: min(2, cores); PPO uses at most 2
   bool resume = false, json = false;
 };
 

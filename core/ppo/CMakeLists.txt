@@ -1,6 +1,8 @@
-# The PPO baseline (docs/ppo.md): SB3-faithful PPO on the drone forest, Eigen MLPs in float32.
+# The PPO baseline (docs/ppo.md): SB3-faithful PPO on the drone forest, float32 MLPs.
 add_library(tpgx_ppo STATIC
   config.cpp
+  dense_kernels.cpp
+  dense_kernels_generic.cpp
   gae.cpp
   loss.cpp
   mlp.cpp
@@ -9,11 +11,23 @@ add_library(tpgx_ppo STATIC
   trainer.cpp)
 target_include_directories(tpgx_ppo PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tpgx_ppo PUBLIC tpgx_train tpgx_forest tpgx_util Eigen3::Eigen Threads::Threads)
-# The numeric kernels are built for the build machine's vector units (AVX2/AVX-512 FMA: about 3x
-# the training speed of baseline SSE2). Headers expose no Eigen, so other code is unaffected;
-# set TPGX_PPO_ARCH to "" for a portable build, or e.g. x86-64-v3.
-set(TPGX_PPO_ARCH "native" CACHE STRING "-march= for core/ppo's numeric kernels (empty: compiler default)")
+
+# Results must not depend on the machine: the top-level -ffp-contract=off (no a*b+c contracted into
+# an FMA) makes every kernel give the same bits on every instruction set (dense_kernels.hpp). No
+# errno from sqrt, so Adam's loop can use vector units (IEEE sqrt is exact either way).
+target_compile_options(tpgx_ppo PRIVATE -fno-math-errno)
+
+# The dense kernels are built once more for AVX2 on x86-64 and chosen at run time, so a default
+# build runs on any x86-64 CPU and is fast on recent ones. TPGX_PPO_ARCH (empty by default) adds
+# -march=<value> to every PPO source, e.g. "native"; it changes speed only, never results.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  target_sources(tpgx_ppo PRIVATE dense_kernels_avx2.cpp)
+  set_source_files_properties(dense_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
+  target_compile_definitions(tpgx_ppo PRIVATE TPGX_PPO_HAVE_AVX2_KERNELS=1)
+else()
+  target_compile_definitions(tpgx_ppo PRIVATE TPGX_PPO_HAVE_AVX2_KERNELS=0)
+endif()
+set(TPGX_PPO_ARCH "" CACHE STRING "-march= for every PPO source (empty: the portable default)")
 if(TPGX_PPO_ARCH)
-  set_source_files_properties(mlp.cpp loss.cpp optimizer.cpp PROPERTIES COMPILE_OPTIONS
-    "-march=${TPGX_PPO_ARCH};$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")  # GCC 12 false positive in Eigen AVX-512; clang has no such flag
+  target_compile_options(tpgx_ppo PRIVATE "-march=${TPGX_PPO_ARCH}")
 endif()

@@ -2,6 +2,8 @@
 
 #include <Eigen/Dense>
 
+#include "core/ppo/dense_kernels.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -22,22 +24,31 @@ double normal(Rng& rng) {
 
 }  // namespace
 
+// Per-layer buffers of the last forward pass and of backward, 64-byte aligned, grown only when a
+// batch is larger than any before.
 template <class T>
 struct Mlp<T>::Workspace {
-  std::vector<Mat<T>> act;    // act[l]: output of layer l after its activation
-  std::vector<Mat<T>> delta;  // delta[l]: dL/d(pre-activation of layer l), hidden layers only
+  std::vector<AlignedVector<T>> act;    // act[l]: output of layer l after its activation
+  std::vector<AlignedVector<T>> delta;  // delta[l]: dL/d(pre-activation of layer l), hidden only
+  std::vector<AlignedVector<T>> transposed;  // W^T of layer l (in x out), for dL/dinput
   const T* input = nullptr;
-  int n = 0;
+  int n = 0, capacity = 0;
 
   void reserve(const std::vector<int>& sizes, int cols) {
     const std::size_t layers = sizes.size() - 1;
-    act.resize(layers);
-    delta.resize(layers);
-    if (act[0].cols() >= cols) return;
-    for (std::size_t l = 0; l < layers; ++l) {
-      act[l].resize(sizes[l + 1], cols);
-      delta[l].resize(sizes[l + 1], cols);
+    if (act.size() != layers) {
+      act.resize(layers);
+      delta.resize(layers);
+      transposed.resize(layers);
+      capacity = 0;
     }
+    if (capacity >= cols) return;
+    for (std::size_t l = 0; l < layers; ++l) {
+      act[l].resize(static_cast<std::size_t>(sizes[l + 1]) * cols);
+      delta[l].resize(static_cast<std::size_t>(sizes[l + 1]) * cols);
+      transposed[l].resize(static_cast<std::size_t>(sizes[l + 1]) * sizes[l]);
+    }
+    capacity = cols;
   }
 };
 
@@ -101,22 +112,14 @@ const T* Mlp<T>::forward(const T* input, int n) {
   w.reserve(sizes_, n);
   w.input = input;
   w.n = n;
+  const DenseKernels<T>& k = dense_kernels<T>();
   const int last = layers() - 1;
   for (int l = 0; l <= last; ++l) {
     const int in = sizes_[l], out = sizes_[l + 1];
-    const Eigen::Map<const Mat<T>> W(params_.data() + weight_offset(l), out, in);
-    const Eigen::Map<const Vec<T>> b(params_.data() + bias_offset(l), out);
-    auto z = w.act[l].leftCols(n);
-    if (l == 0)
-      z.noalias() = W * Eigen::Map<const Mat<T>>(input, in, n);
-    else
-      z.noalias() = W * w.act[l - 1].leftCols(n);
-    z.colwise() += b;
-    if (l == last) break;
-    if (activation_ == Activation::Relu)
-      z = z.cwiseMax(T(0));
-    else
-      z = z.array().tanh().matrix();
+    const T* x = l == 0 ? input : w.act[l - 1].data();
+    T* z = w.act[l].data();
+    k.gemm(out, n, in, params_.data() + weight_offset(l), out, x, 1, in, z, out);
+    k.bias_activation(out, n, params_.data() + bias_offset(l), l != last, activation_, z);
   }
   return w.act[last].data();
 }
@@ -125,25 +128,24 @@ template <class T>
 void Mlp<T>::backward(const T* grad_output, T* grad) {
   Workspace& w = *work_;
   const int n = w.n;
+  const DenseKernels<T>& k = dense_kernels<T>();
   for (int l = layers() - 1; l >= 0; --l) {
     const int in = sizes_[l], out = sizes_[l + 1];
-    const Eigen::Map<const Mat<T>> d_out(l == layers() - 1 ? grad_output : w.delta[l].data(), out,
-                                         n);
-    Eigen::Map<Mat<T>> dW(grad + weight_offset(l), out, in);
-    if (l == 0)
-      dW.noalias() = d_out * Eigen::Map<const Mat<T>>(w.input, in, n).transpose();
-    else
-      dW.noalias() = d_out * w.act[l - 1].leftCols(n).transpose();
-    Eigen::Map<Vec<T>>(grad + bias_offset(l), out) = d_out.rowwise().sum();
+    const T* d_out = l == layers() - 1 ? grad_output : w.delta[l].data();
+    const T* x = l == 0 ? w.input : w.act[l - 1].data();
+    // dW = d_out x^T: depth runs over the samples, x read transposed.
+    k.gemm(out, in, n, d_out, out, x, in, 1, grad + weight_offset(l), out);
+    k.row_sums(out, n, d_out, grad + bias_offset(l));
     if (l == 0) break;
-    const Eigen::Map<const Mat<T>> W(params_.data() + weight_offset(l), out, in);
-    auto d_in = w.delta[l - 1].leftCols(n);
-    const auto h = w.act[l - 1].leftCols(n);
-    d_in.noalias() = W.transpose() * d_out;
-    if (activation_ == Activation::Relu)
-      d_in = (h.array() > T(0)).select(d_in, T(0));
-    else
-      d_in.array() *= T(1) - h.array().square();
+    // d_in = W^T d_out, with W^T laid out so its lanes are contiguous.
+    const T* weights = params_.data() + weight_offset(l);
+    T* wt = w.transposed[l].data();
+    for (int o = 0; o < out; ++o)
+      for (int i = 0; i < in; ++i)
+        wt[i + static_cast<std::size_t>(o) * in] = weights[o + static_cast<std::size_t>(i) * out];
+    T* d_in = w.delta[l - 1].data();
+    k.gemm(in, n, out, wt, in, d_out, 1, out, d_in, in);
+    k.activation_backward(in, n, w.act[l - 1].data(), activation_, d_in);
   }
 }
 

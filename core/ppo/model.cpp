@@ -140,6 +140,7 @@ nlohmann::ordered_json model_to_json(const PpoModel& m) {
       {"steps_trained", m.steps_trained},
       {"updates", m.updates},
       {"precision", "float32"}};
+  if (!m.commit.empty()) j["provenance"]["commit"] = m.commit;
   j["network"] = {{"policy", mlp_to_json(m.policy)}, {"value", mlp_to_json(m.value)}};
   return j;
 }
@@ -173,6 +174,10 @@ PpoModel model_from_json(const nlohmann::json& j, const std::string& origin) {
   PpoModel m(config, env, read_u64("seed"));
   m.steps_trained = read_u64("steps_trained");
   m.updates = static_cast<long>(read_u64("updates"));
+  if (const auto it = prov.find("commit"); it != prov.end()) {
+    if (!it->is_string()) fail(origin, "provenance.commit", "expected a string, got " + it->dump());
+    m.commit = it->get<std::string>();
+  }
   const nlohmann::json& net = member(j, "network", origin, "");
   mlp_from_json(member(net, "policy", origin, "network"), origin, "network.policy", m.policy);
   mlp_from_json(member(net, "value", origin, "network"), origin, "network.value", m.value);

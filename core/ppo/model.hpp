@@ -23,6 +23,7 @@ struct PpoModel {
   std::uint64_t seed = 0;    // run seed
   std::uint64_t steps_trained = 0;
   long updates = 0;
+  std::string commit;  // source commit of the training binary (provenance; empty: not recorded)
   Mlp<float> policy, value;
 
   // Networks of the config's shape for `env`, orthogonally initialised from `seed` (SB3 gains:

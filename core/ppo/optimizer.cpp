@@ -1,5 +1,7 @@
 #include "core/ppo/optimizer.hpp"
 
+#include "core/ppo/dense_kernels.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -15,25 +17,19 @@ void Adam<T>::step(T* p, const T* g) {
   const double t = static_cast<double>(steps);
   const double b1 = settings_.beta1, b2 = settings_.beta2;
   // As torch: the bias corrections are scalars in double, the tensor arithmetic in T.
-  const T step_size = static_cast<T>(settings_.learning_rate / (1 - std::pow(b1, t)));
-  const T bc2_sqrt = static_cast<T>(std::sqrt(1 - std::pow(b2, t)));
-  const T eps = static_cast<T>(settings_.eps), tb1 = static_cast<T>(b1), tb2 = static_cast<T>(b2);
-  const T cb1 = static_cast<T>(1 - b1), cb2 = static_cast<T>(1 - b2);
-  const std::size_t n = m.size();
-  T* mm = m.data();
-  T* vv = v.data();
-  for (std::size_t i = 0; i < n; ++i) {
-    mm[i] = tb1 * mm[i] + cb1 * g[i];
-    vv[i] = tb2 * vv[i] + cb2 * g[i] * g[i];
-    p[i] -= step_size * mm[i] / (std::sqrt(vv[i]) / bc2_sqrt + eps);
-  }
+  const AdamConstants<T> k{static_cast<T>(settings_.learning_rate / (1 - std::pow(b1, t))),
+                           static_cast<T>(std::sqrt(1 - std::pow(b2, t))),
+                           static_cast<T>(settings_.eps),
+                           static_cast<T>(b1),
+                           static_cast<T>(b2),
+                           static_cast<T>(1 - b1),
+                           static_cast<T>(1 - b2)};
+  dense_kernels<T>().adam_update(m.size(), k, g, m.data(), v.data(), p);
 }
 
 template <class T>
 double squared_norm(const T* x, std::size_t n) {
-  double s = 0;
-  for (std::size_t i = 0; i < n; ++i) s += static_cast<double>(x[i]) * x[i];
-  return s;
+  return dense_kernels<T>().squared_norm(x, n);
 }
 
 double clip_coefficient(double total_squared_norm, double max_norm) {

@@ -17,6 +17,7 @@
 #include "core/ppo/loss.hpp"
 #include "core/ppo/optimizer.hpp"
 #include "core/util/atomic_file.hpp"
+#include "core/util/build_info.hpp"
 #include "core/util/cbor_file.hpp"
 #include "core/util/json_config.hpp"
 
@@ -34,6 +35,15 @@ double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
+// A hint to the core that this is a spin-wait (frees the pipeline for the other hyper-thread).
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
+
 // Two threads meeting once per minibatch: spin briefly (the partner is usually microseconds
 // away), then sleep on the atomic so a shared machine is not burnt.
 class PairBarrier {
@@ -48,7 +58,7 @@ class PairBarrier {
     }
     for (int i = 0; i < 2000; ++i) {
       if (phase_.load(std::memory_order_acquire) != phase) return;
-      __builtin_ia32_pause();
+      cpu_relax();
     }
     while (phase_.load(std::memory_order_acquire) == phase)
       phase_.wait(phase, std::memory_order_acquire);
@@ -187,6 +197,7 @@ struct PpoTrainer::Impl {
         model(s.config, s.env, s.seed),
         adam_policy(model.policy.parameter_count(), adam_settings(s.config)),
         adam_value(model.value.parameter_count(), adam_settings(s.config)) {
+    model.commit = source_commit();
     obs_scale = model.observation_scale();
     const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     threads = std::clamp(s.threads > 0 ? s.threads : hw, 1, 2);

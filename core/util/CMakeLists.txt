@@ -1,3 +1,11 @@
+# The commit the binary is built from: regenerated at every build (cheap), rewritten only on change.
+set(TPGX_BUILD_INFO "${CMAKE_BINARY_DIR}/generated/build_info.cpp")
+add_custom_target(tpgx_build_info
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${TPGX_BUILD_INFO}
+          -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${TPGX_BUILD_INFO}
+  COMMENT "Recording the source commit")
+
 add_library(tpgx_util STATIC
   atomic_file.cpp
   json_config.cpp
@@ -6,7 +14,9 @@ add_library(tpgx_util STATIC
   cbor_file.cpp
   memory_policy.cpp
   seed_range.cpp
-  graphviz_lock.cpp)
+  graphviz_lock.cpp
+  ${TPGX_BUILD_INFO})
+add_dependencies(tpgx_util tpgx_build_info)
 target_include_directories(tpgx_util PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(OpenSSL REQUIRED)
 target_link_libraries(tpgx_util PUBLIC nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)
