@@ -5,6 +5,7 @@ add_library(tpgx_ppo STATIC
   dense_kernels_generic.cpp
   gae.cpp
   loss.cpp
+  minibatch.cpp
   mlp.cpp
   model.cpp
   optimizer.cpp

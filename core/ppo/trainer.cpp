@@ -15,6 +15,7 @@
 #include "core/forest/env.hpp"
 #include "core/ppo/gae.hpp"
 #include "core/ppo/loss.hpp"
+#include "core/ppo/minibatch.hpp"
 #include "core/ppo/optimizer.hpp"
 #include "core/util/atomic_file.hpp"
 #include "core/util/build_info.hpp"
@@ -339,17 +340,15 @@ struct PpoTrainer::Impl {
       pi.old_log_prob[k] = old_log_prob[i];
       pi.advantages[k] = static_cast<float>(advantages[i]);
     }
-    if (c.normalize_advantage) normalise_advantages(pi.advantages.data(), n);
-    const float* logits = model.policy.forward(pi.x.data(), n);
-    const PolicyLossStats s =
-        policy_loss(logits, nb_actions, n, pi.actions.data(), pi.old_log_prob.data(),
-                    pi.advantages.data(), c.clip_range, c.ent_coef, pi.grad_logits.data());
-    pi.stats.loss += s.loss;
-    pi.stats.entropy += s.entropy;
-    pi.stats.approx_kl += s.approx_kl;
-    pi.stats.clip_fraction += s.clip_fraction;
-    model.policy.backward(pi.grad_logits.data(), pi.grad.data());
-    return squared_norm(pi.grad.data(), pi.grad.size());
+    const SideGradient g = ppo::policy_gradient<float>(
+        model.policy,
+        {pi.x.data(), pi.actions.data(), pi.old_log_prob.data(), pi.advantages.data(), n}, c,
+        pi.grad_logits.data(), pi.grad.data());
+    pi.stats.loss += g.policy.loss;
+    pi.stats.entropy += g.policy.entropy;
+    pi.stats.approx_kl += g.policy.approx_kl;
+    pi.stats.clip_fraction += g.policy.clip_fraction;
+    return g.squared_norm;
   }
 
   double value_gradient(const int* idx, int n) {
@@ -359,15 +358,14 @@ struct PpoTrainer::Impl {
       std::copy_n(obs.data() + i * in, in, vf.x.data() + k * in);
       vf.returns[k] = static_cast<float>(returns[i]);
     }
-    const float* v = model.value.forward(vf.x.data(), n);
-    vf.loss += value_loss(v, vf.returns.data(), n, c.vf_coef, vf.grad_values.data());
-    model.value.backward(vf.grad_values.data(), vf.grad.data());
-    return squared_norm(vf.grad.data(), vf.grad.size());
+    const SideGradient g = ppo::value_gradient<float>(
+        model.value, {vf.x.data(), vf.returns.data(), n}, c, vf.grad_values.data(), vf.grad.data());
+    vf.loss += g.value_loss;
+    return g.squared_norm;
   }
 
   void apply(Mlp<float>& net, Adam<float>& adam, AlignedVector<float>& grad, double squared_total) {
-    scale(grad.data(), grad.size(), clip_coefficient(squared_total, c.max_grad_norm));
-    adam.step(net.parameters(), grad.data());
+    apply_gradient(net, adam, grad.data(), squared_total, c.max_grad_norm);
   }
 
   // n_epochs passes over fresh permutations, one Adam step per minibatch (the last one of an
