@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/evolution/trainer.hpp"
 #include "core/train/forest_task.hpp"
+#include "core/train/learning_curve.hpp"
 #include "core/util/atomic_file.hpp"
 #include "core/util/json_config.hpp"
 #include "core/util/seed_range.hpp"
@@ -27,6 +29,9 @@ namespace tpgx::cli {
 namespace {
 
 std::atomic<bool> g_stop{false};
+// Learning curves evaluate on the study's forests (never used for a choice).
+constexpr std::uint64_t kCurveLastSeed = 99;
+constexpr const char* kCurveSeeds = "0..99";
 extern "C" void on_interrupt(int) { g_stop = true; }
 
 struct TrainOptions {
@@ -103,16 +108,42 @@ int run_train(const TrainOptions& o) {
   }
   if (!o.checkpoint_dir.empty()) std::filesystem::create_directories(o.checkpoint_dir);
 
+  // The learning curve: the kept root on the study's forests after every generation (evaluated
+  // again only when the kept policy changed: the same policy gives the same figures).
+  train::LearningCurve curve;
+  if (!o.curve.empty()) {
+    curve = train::resume_learning_curve(o.curve, "tpg", kCurveSeeds, trainer.generation());
+    if (trainer.generation() > 0 &&
+        (curve.points.empty() || curve.points.back().iteration != trainer.generation()))
+      std::cerr << "note: " << o.curve << " has no point for generation " << trainer.generation()
+                << ": its environment steps restart from the last point it has\n";
+  }
+  std::optional<tpg::Agent> curve_policy;
+  train::EvalSummary curve_eval;
+
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   const bool tty = ::isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
   const int first = trainer.generation();
+  const double wall_before = curve.points.empty() ? 0 : curve.points.back().wall_seconds;
   while (trainer.generation() < params.nbGenerations && !g_stop) {
     const tpg::GenerationReport r = trainer.run_generation();
     if (!checkpoint.empty()) trainer.save_checkpoint(checkpoint);
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!o.curve.empty()) {
+      tpg::Agent kept = trainer.best_agent();
+      if (!curve_policy || !curve_policy->same_graph(kept)) {
+        curve_eval =
+            train::evaluate(env, 0, kCurveLastSeed, train::agent_policy(kept), setup.threads);
+        curve_policy = std::move(kept);
+      }
+      const std::uint64_t steps_before = curve.points.empty() ? 0 : curve.points.back().env_steps;
+      curve.points.push_back({trainer.generation(), steps_before + r.env_steps,
+                              wall_before + elapsed, curve_eval.accuracy, curve_eval.mean_final_y});
+      train::write_learning_curve(o.curve, curve);
+    }
     const int done_here = trainer.generation() - first;
     const double remaining = elapsed / done_here * (params.nbGenerations - trainer.generation());
     const double steps_per_s = r.seconds > 0 ? static_cast<double>(r.env_steps) / r.seconds : 0;
@@ -237,7 +268,8 @@ void register_train_commands(CLI::App& app, Registry& registry) {
   train->add_flag("--json", t->json, "one JSON object per generation on stdout");
   train->add_option("--curve", t->curve,
                     "learning curve CSV: evaluation accuracy against environment steps, rewritten "
-                    "after every evaluation (--algo ppo: the config's eval_every/eval_episodes)");
+                    "after every evaluation (tpg: the kept root on seeds 0..99 after every "
+                    "generation; ppo: the config's eval_every and eval_episodes)");
 
   auto e = std::make_shared<EvalOptions>();
   CLI::App* eval = registry.add(app, "eval", "The study's metrics of an agent over a seed range",

@@ -48,6 +48,16 @@ struct Registry {
   }
 };
 
+// The parent of a command family shared by several files (e.g. "plot"): the first caller creates
+// it, later ones add their subcommands to the same one.
+inline CLI::App* command_family(CLI::App& app, const std::string& name, const std::string& help) {
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    if (sub->get_name() == name) return sub;
+  CLI::App* family = app.add_subcommand(name, help);
+  family->require_subcommand(1);
+  return family;
+}
+
 // A command family registers itself from its own cmd_*.cpp file, so adding a command touches
 // only that file:  static const CommandRegistrar kReg(40, register_trace_commands);
 // `order` fixes the order of commands in --help.

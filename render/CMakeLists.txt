@@ -4,6 +4,7 @@
 add_library(tpgx_render STATIC
   graph_dot.cpp
   graph_layout.cpp
+  line_chart.cpp
   colours.cpp
   trajectory_scene.cpp
   raster_backend.cpp

@@ -1,5 +1,5 @@
 tpgx_add_test(test_render
-  SOURCES test_graph_dot.cpp test_trajectory.cpp
+  SOURCES test_graph_dot.cpp test_line_chart.cpp test_trajectory.cpp
   LIBS tpgx_render PkgConfig::GRAPHVIZ)
 target_include_directories(test_render PRIVATE ${CMAKE_SOURCE_DIR})
 tpgx_add_test(test_render_cli SOURCES test_render_cli.cpp LIBS tpgx_render PkgConfig::GRAPHVIZ)

@@ -4,3 +4,6 @@ tpgx_add_test(test_training
   LABELS long)
 target_include_directories(test_training PRIVATE ${CMAKE_SOURCE_DIR})
 add_dependencies(test_training tpg-explain)
+tpgx_add_test(test_learning_curve SOURCES test_learning_curve.cpp LIBS tpgx_train)
+target_include_directories(test_learning_curve PRIVATE ${CMAKE_SOURCE_DIR})
+add_dependencies(test_learning_curve tpg-explain)
