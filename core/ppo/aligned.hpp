@@ -1,8 +1,7 @@
 #pragma once
-// Storage for everything the Eigen kernels read or write: 64-byte aligned (an AVX-512 vector), so
-// their vector loops split arrays the same way whatever address malloc returned. With plain
-// std::vector (16-byte aligned), a sum's association, and so its rounding, would change from run
-// to run and from thread to thread.
+// Storage for the network buffers: 64-byte aligned (a cache line, an AVX-512 vector), so vector
+// loads never straddle cache lines. Results do not depend on it: the kernels' sums have a fixed
+// order whatever the addresses (dense_kernels.hpp).
 #include <cstddef>
 #include <new>
 #include <vector>

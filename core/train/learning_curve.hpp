@@ -2,7 +2,7 @@
 // A training run's learning curve: the evaluation accuracy and distance of the current policy
 // against environment steps, one point per evaluation, for PPO (per update) and TPG (per
 // generation) alike, so both can be drawn on the same axes. The file is a versioned CSV
-// (docs/results-format.md); it is rewritten atomically after every point, and a resumed run keeps
+// (docs/learning-curve-format.md); it is rewritten atomically after every point, and a resumed run keeps
 // the points up to its checkpoint.
 #include <cstdint>
 #include <filesystem>
