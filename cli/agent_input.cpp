@@ -4,8 +4,10 @@
 
 #include "core/forest/actions.hpp"
 #include "core/forest/config.hpp"
+#include "core/ppo/model.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/gegelati_dot.hpp"
+#include "core/util/json_config.hpp"
 
 namespace tpgx::cli {
 
@@ -18,6 +20,10 @@ tpg::Agent load_agent_argument(const std::string& path) {
         action.label = forest::action_label(config, action.id);
     return agent;
   }
+  if (ppo::is_model_file(path))
+    throw ConfigError(path + ": a PPO model (format \"" + ppo::kModelFormat +
+                      "\"); this command takes TPG agents only. PPO models work with eval "
+                      "(and train --algo ppo); docs/ppo.md");
   return tpg::load_agent(path);
 }
 
