@@ -10,6 +10,7 @@
 #include "core/tpg/compiled_agent.hpp"
 #include "core/tpg/decision.hpp"
 #include "core/tpg/gegelati_dot.hpp"
+#include "core/tpg/gegelati_export.hpp"
 #include "core/util/atomic_file.hpp"
 #include "core/util/csv.hpp"
 #include "core/util/json_config.hpp"
@@ -20,7 +21,7 @@ namespace {
 struct AgentOptions {
   std::string agent, output, format = "gegelati-dot", observations;
   int root = 0;
-  bool all_roots = false;
+  bool all_roots = false, lossy = false;
   double seconds = 2.0;
 };
 
@@ -47,17 +48,64 @@ int run_import(const AgentOptions& o) {
   return kOk;
 }
 
+// The root of `exported` (a GEGELATI import of the export of `agent`) that is `root` of the agent:
+// teams keep their index; a root action is the action vertex with the same id.
+tpg::VertexRef exported_root(const tpg::Agent& agent, const tpg::Agent& exported,
+                             tpg::VertexRef root) {
+  if (root.is_team()) return root;
+  for (std::uint32_t i = 0; i < exported.actions.size(); ++i)
+    if (exported.actions[i].id == agent.actions[root.index].id)
+      return tpg::VertexRef{tpg::VertexRef::kAction, i};
+  throw std::logic_error("the exported file lost root action " +
+                         std::to_string(agent.actions[root.index].id));
+}
+
 int run_export(const AgentOptions& o) {
   if (o.format != "gegelati-dot")
     throw tpgx::ConfigError("--format: only gegelati-dot is supported");
   const tpg::Agent agent = load_agent_argument(o.agent);
-  std::string text;
+  tpg::GegelatiExport exported;
   try {
-    text = tpg::export_gegelati_dot(agent);
-  } catch (const std::invalid_argument& e) {
-    throw tpgx::ConfigError(o.agent + ": " + e.what());
+    exported = tpg::export_gegelati_dot(agent, {o.lossy});
+  } catch (const tpg::GegelatiExportError& e) {
+    throw tpgx::ConfigError(o.agent + ": cannot export exactly to GEGELATI 1.4.0: " + e.what());
   }
-  write_file_atomic(o.output, text);
+  const tpg::GegelatiExportChanges& c = exported.changes;
+  if (!o.observations.empty()) {
+    // Every root of the agent against the same root of the file as GEGELATI will read it.
+    const ObservationTable obs =
+        read_observation_csv(o.observations, static_cast<std::size_t>(agent.observation_size));
+    tpg::GegelatiImportOptions io;
+    io.nb_registers = agent.nb_registers;
+    io.nb_constants = agent.nb_constants;
+    io.observation_size = agent.observation_size;
+    const tpg::Agent back = tpg::import_gegelati_dot_text(exported.text, o.output, io);
+    const tpg::CompiledAgent ours = tpg::compile_agent(agent), theirs = tpg::compile_agent(back);
+    tpg::DecisionState s1(ours), s2(theirs);
+    std::size_t changed = 0, total = 0;
+    for (const tpg::VertexRef& r : agent.roots) {
+      const tpg::VertexRef r2 = exported_root(agent, back, r);
+      for (std::size_t i = 0; i < obs.rows(); ++i, ++total)
+        changed += tpg::decide(ours, s1, r, obs.row(i)).action_id !=
+                   tpg::decide(theirs, s2, r2, obs.row(i)).action_id;
+    }
+    std::cerr << changed << " of " << total << " decisions (" << agent.roots.size() << " roots x "
+              << obs.rows() << " observations of " << o.observations
+              << ") change in the exported file\n";
+  }
+  write_file_atomic(o.output, exported.text);
+  std::cerr << "wrote " << o.output << (c.exact() ? " (exact" : " (LOSSY");
+  if (c.constants_rounded) std::cerr << "; " << c.constants_rounded << " constants rounded";
+  if (c.effective_constant_reads)
+    std::cerr << "; " << c.effective_constant_reads
+              << " effective operands that read a constant now read a register";
+  if (c.intron_constant_reads)
+    std::cerr << "; " << c.intron_constant_reads
+              << " intron operands that read a constant now read a register (no effect)";
+  if (c.locations_reduced)
+    std::cerr << "; " << c.locations_reduced
+              << " locations reduced modulo their source (no effect)";
+  std::cerr << ")\n";
   return kOk;
 }
 
@@ -132,6 +180,13 @@ void register_agent_commands(CLI::App& app, Registry& registry) {
       ->check(CLI::ExistingFile);
   exp->add_option("--format", o->format, "output format")->check(CLI::IsMember({"gegelati-dot"}));
   exp->add_option("-o,--output", o->output, "file to write")->required();
+  exp->add_flag("--lossy", o->lossy,
+                "write the file even where GEGELATI 1.4.0 cannot decide as the agent does "
+                "(constants rounded to int32, effective constant reads made register reads)");
+  exp->add_option("--check-observations", o->observations,
+                  "count the decisions (every root x every row of this CSV) that differ between "
+                  "the agent and the exported file")
+      ->check(CLI::ExistingFile);
 
   CLI::App* act = registry.add(app, "act", "Run decisions on recorded observations (CSV out)",
                                [o] { return run_act(*o); });

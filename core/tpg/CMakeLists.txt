@@ -4,7 +4,8 @@ add_library(tpgx_tpg STATIC
   program_analysis.cpp
   compiled_agent.cpp
   agent_file.cpp
-  gegelati_dot.cpp)
+  gegelati_dot.cpp
+  gegelati_export.cpp)
 target_include_directories(tpgx_tpg PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tpgx_tpg PUBLIC tpgx_util nlohmann_json::nlohmann_json PRIVATE PkgConfig::GRAPHVIZ)
 

@@ -1,6 +1,6 @@
 #pragma once
-// GEGELATI 1.4.0 .dot agents: import (parsed with Graphviz's libcgraph) and export (in the exact
-// line layout GEGELATI's line-based importer reads back). See docs/gegelati-compatibility.md.
+// GEGELATI 1.4.0 .dot agents: import, parsed with Graphviz's libcgraph (export is in
+// gegelati_export.hpp). See docs/gegelati-compatibility.md.
 #include <filesystem>
 #include <string>
 
@@ -22,11 +22,5 @@ Agent import_gegelati_dot(const std::filesystem::path& path,
                           const GegelatiImportOptions& options = {});
 Agent import_gegelati_dot_text(const std::string& text, const std::string& origin,
                                const GegelatiImportOptions& options = {});
-
-// Writes GEGELATI's .dot layout. A program shared by edges with different destinations is
-// written once per destination (GEGELATI's format cannot express the sharing). Constants are
-// written as integers (GEGELATI's constants are ints). Throws std::invalid_argument if the
-// agent uses instructions outside the study's set.
-std::string export_gegelati_dot(const Agent& agent);
 
 }  // namespace tpgx::tpg

@@ -1,4 +1,5 @@
 tpgx_add_test(test_tpg
-  SOURCES test_gegelati_fixtures.cpp test_decision.cpp test_agent_file.cpp test_params.cpp
+  SOURCES test_gegelati_fixtures.cpp test_gegelati_export.cpp test_decision.cpp test_agent_file.cpp
+    test_params.cpp
   LIBS tpgx_tpg)
 target_include_directories(test_tpg PRIVATE ${CMAKE_SOURCE_DIR})
