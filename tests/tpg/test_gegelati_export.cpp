@@ -4,6 +4,7 @@
 // double instruction.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "core/tpg/agent_file.hpp"
@@ -12,6 +13,7 @@
 #include "core/tpg/gegelati_dot.hpp"
 #include "core/tpg/gegelati_export.hpp"
 #include "core/tpg/program_analysis.hpp"
+#include "core/util/atomic_file.hpp"
 #include "core/util/csv.hpp"
 #include "core/util/rng.hpp"
 #include "tests/common/fixtures.hpp"
@@ -149,6 +151,68 @@ TEST(GegelatiExport, GegelatiGraphsSurviveTheRoundTripExactly) {
     const Agent back = imported(e.text, a);
     EXPECT_EQ(back.roots.size(), a.roots.size()) << name;
     EXPECT_EQ(differing_decisions(a, back, rows), 0) << name;
+  }
+}
+
+// GEGELATI's own decisions (tests/tpg/fixtures/gegelati_export/README.md) on files this
+// exporter wrote: tpg-explain's import of each file decides as GEGELATI did, row for row.
+struct GegelatiDecision {
+  std::size_t root, obs;
+  int action;
+  std::size_t path_length;
+};
+
+std::vector<GegelatiDecision> gegelati_decisions(const std::filesystem::path& csv) {
+  std::vector<GegelatiDecision> rows;
+  for (const auto& cells : tpgx::testing::read_csv_rows(csv)) {
+    EXPECT_EQ(cells.size(), 4u) << csv;
+    if (cells.size() != 4) break;
+    rows.push_back(
+        {std::stoul(cells[0]), std::stoul(cells[1]), std::stoi(cells[2]), std::stoul(cells[3])});
+  }
+  return rows;
+}
+
+void expect_gegelati_agrees(const std::filesystem::path& dot, const ObservationTable& obs,
+                            std::size_t expected_rows) {
+  const Agent a = import_gegelati_dot(dot);
+  const std::vector<GegelatiDecision> rows =
+      gegelati_decisions(dot.parent_path() / (dot.stem().string() + ".decisions.csv"));
+  ASSERT_EQ(rows.size(), expected_rows) << dot;
+  const CompiledAgent c = compile_agent(a);
+  DecisionState s(c);
+  int differ = 0;
+  for (const GegelatiDecision& g : rows) {
+    ASSERT_LT(g.root, a.roots.size()) << dot;
+    ASSERT_LT(g.obs, obs.rows()) << dot;
+    const Decision d = decide(c, s, a.roots[g.root], obs.row(g.obs));
+    differ += d.action_id != g.action || d.path_length != g.path_length;
+  }
+  EXPECT_EQ(differ, 0) << dot << ": decisions that differ from GEGELATI's";
+}
+
+const std::filesystem::path kExportFixtures =
+    std::filesystem::path(TPGX_SOURCE_DIR) / "tests/tpg/fixtures/gegelati_export";
+
+TEST(GegelatiExport, GegelatiDecidesOnALossyFileAsWeDo) {
+  const ObservationTable forest =
+      read_observation_csv(kExportFixtures / "forest_observations.csv", 72);
+  expect_gegelati_agrees(kExportFixtures / "dynamic.lossy.dot", forest, 200);
+}
+
+TEST(GegelatiExport, GegelatiDecidesOnExportedGegelatiGraphsAsWeDo) {
+  TPGX_REQUIRE_GEGELATI_FIXTURES();
+  const auto dir = tpgx::testing::gegelati_fixture_dir();
+  const ObservationTable obs = read_observation_csv(dir / "observations.csv", 72);
+  const std::pair<const char*, std::size_t> graphs[] = {
+      {"gegelati_best", 100}, {"gegelati_full", 5600}, {"gegelati_init", 5000}};
+  for (const auto& [name, rows] : graphs) {
+    const auto dot = kExportFixtures / (std::string(name) + ".exported.dot");
+    // The exporter still writes these very files.
+    EXPECT_EQ(export_gegelati_dot(import_gegelati_dot(dir / (std::string(name) + ".dot"))).text,
+              read_file(dot))
+        << name;
+    expect_gegelati_agrees(dot, obs, rows);
   }
 }
 
