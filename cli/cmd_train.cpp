@@ -135,6 +135,8 @@ int run_train(const TrainOptions& o) {
                           {"programs", r.nb_programs},  {"threads", setup.threads},
                           {"elapsed", elapsed}};
       if (params.doValidation) j["validated"] = r.validated;
+      if (params.evolution == tpg::EvolutionMode::kGegelati14)
+        j["uniqueness_give_ups"] = r.uniqueness_give_ups;
       std::cout << j.dump() << std::endl;
     }
   }

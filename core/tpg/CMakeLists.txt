@@ -12,8 +12,12 @@ target_link_libraries(tpgx_tpg PUBLIC tpgx_util nlohmann_json::nlohmann_json PRI
 target_sources(tpgx_tpg PRIVATE
   evolution/params.cpp
   evolution/program_mutation.cpp
+  evolution/gegelati_program_mutation.cpp
   evolution/archive.cpp
   evolution/population.cpp
+  evolution/gegelati_population.cpp
+  evolution/evaluation_episode.cpp
   evolution/trainer.cpp
+  evolution/selection_rules.cpp
   evolution/trainer_checkpoint.cpp)
 target_link_libraries(tpgx_tpg PUBLIC Threads::Threads)

@@ -92,5 +92,31 @@ TEST(Params, ValidationKeysOnlyWithDoValidation) {
   EXPECT_EQ(train_params_to_json(doubled), written);
 }
 
+// "evolution" picks the rule set; the default is not written, so every other run's parameters
+// (checkpoints, agents' provenance) stay exactly as they were.
+TEST(Params, EvolutionModeKey) {
+  const TrainParams study =
+      load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
+  EXPECT_EQ(study.evolution, EvolutionMode::kTpgExplain);
+  EXPECT_FALSE(train_params_to_json(study).contains("evolution"));
+  const TrainParams g =
+      load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best_gegelati.json");
+  EXPECT_EQ(g.evolution, EvolutionMode::kGegelati14);
+  nlohmann::json written = train_params_to_json(g);
+  EXPECT_EQ(written["evolution"], "gegelati-1.4");
+  EXPECT_EQ(train_params_to_json(train_params_from_json(written, "x")), written);
+  written.erase("evolution");
+  EXPECT_EQ(written, train_params_to_json(study));
+  EXPECT_EQ(train_params_from_json(nlohmann::json{{"evolution", "tpg-explain"}}, "x").evolution,
+            EvolutionMode::kTpgExplain);
+  EXPECT_NE(error_of(R"({"evolution": "gegelati"})").find("'evolution'"), std::string::npos);
+  // GEGELATI's constants are int32: the bounds must be integers in that mode.
+  EXPECT_NE(
+      error_of(R"({"evolution": "gegelati-1.4", "mutation": {"prog": {"minConstValue": -1.5}}})")
+          .find("'mutation.prog.minConstValue'"),
+      std::string::npos);
+  EXPECT_EQ(error_of(R"({"mutation": {"prog": {"minConstValue": -1.5}}})"), "");
+}
+
 }  // namespace
 }  // namespace tpgx::tpg

@@ -56,6 +56,43 @@ TEST(Training, SameSeedSameAgentAtOneAndTwoThreads) {
   EXPECT_EQ(train_text(1, 6), train_text(2, 6));
 }
 
+// The same determinism and resume guarantees with GEGELATI's rules (evolution "gegelati-1.4"),
+// whose populations also keep records of action vertices and may keep an action as best root.
+tpg::TrainerSetup gegelati_setup(int threads) {
+  tpg::TrainerSetup s = tiny_setup(threads);
+  s.params.evolution = tpg::EvolutionMode::kGegelati14;
+  return s;
+}
+
+std::string gegelati_text(int threads, int generations) {
+  tpg::Trainer t(gegelati_setup(threads));
+  for (int g = 0; g < generations; ++g) t.run_generation();
+  return tpg::agent_file_text(t.best_agent());
+}
+
+TEST(Training, GegelatiRulesSameAgentAtOneAndTwoThreadsAndAfterResume) {
+  const std::string two_threads = gegelati_text(2, 6);
+  EXPECT_EQ(gegelati_text(1, 6), two_threads);
+  EXPECT_NE(two_threads, train_text(2, 6)) << "the rule sets evolve different agents";
+  EXPECT_NE(two_threads.find("gegelati-1.4"), std::string::npos) << "recorded in provenance";
+  const fs::path dir = fs::temp_directory_path() / ("tpgx_gegelati_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  {
+    tpg::Trainer t(gegelati_setup(2));
+    for (int g = 0; g < 3; ++g) t.run_generation();
+    EXPECT_EQ(t.population().action_records.size(), 40u);
+    t.save_checkpoint(dir / "ck.cbor");
+  }
+  tpg::Trainer resumed(gegelati_setup(1));
+  resumed.load_checkpoint(dir / "ck.cbor");
+  for (int g = 3; g < 6; ++g) resumed.run_generation();
+  EXPECT_EQ(tpg::agent_file_text(resumed.best_agent()), two_threads);
+  // A checkpoint of the other rule set is refused (its parameters differ).
+  tpg::Trainer other(tiny_setup(1));
+  EXPECT_THROW(other.load_checkpoint(dir / "ck.cbor"), ConfigError);
+  fs::remove_all(dir);
+}
+
 TEST(Training, BestScoreImprovesOnATinyConfiguration) {
   tpg::Trainer t(tiny_setup(2));
   const double first = t.run_generation().best_score;

@@ -10,15 +10,22 @@
 
 namespace tpgx::tpg {
 
-std::vector<double> program_bids(const Agent& shape, const Program& program,
-                                 const std::vector<std::vector<double>>& observations) {
+namespace {
+// One program compiled alone, to bid on archived observations.
+CompiledAgent compile_alone(const Agent& shape, const Program& program) {
   Agent one;
   one.instruction_names = shape.instruction_names;
   one.nb_registers = shape.nb_registers;
   one.nb_constants = shape.nb_constants;
   one.observation_size = shape.observation_size;
   one.programs = {program};
-  const CompiledAgent c = compile_agent(one);
+  return compile_agent(one);
+}
+}  // namespace
+
+std::vector<double> program_bids(const Agent& shape, const Program& program,
+                                 const std::vector<std::vector<double>>& observations) {
+  const CompiledAgent c = compile_alone(shape, program);
   std::vector<double> memory = make_memory(c);
   std::vector<double> bids;
   bids.reserve(observations.size());
@@ -52,20 +59,33 @@ void Archive::add(const std::vector<std::vector<double>>& observations,
 }
 
 namespace {
-bool same_behaviour(double a, double b, double tolerance) {
+bool same_behaviour(double a, double b, double tolerance, BidMatch match) {
+  if (match == BidMatch::kGegelati) return std::fabs(a - b) <= tolerance;
   if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
   if (std::isinf(a) || std::isinf(b)) return a == b;
   return std::fabs(a - b) <= tolerance;
 }
 }  // namespace
 
-bool Archive::is_unique(const Agent& shape, const Program& program, double tolerance) const {
+bool Archive::is_unique(const Agent& shape, const Program& program, double tolerance,
+                        BidMatch match) const {
   if (records_.empty()) return true;
-  const std::vector<double> bids = program_bids(shape, program, observations_);
+  // The program runs only on the observations it is compared on: once an archived program's
+  // record differs, its other records need no bid (the answer is the same as with every bid).
+  const CompiledAgent c = compile_alone(shape, program);
+  std::vector<double> memory = make_memory(c);
+  std::vector<double> bids(observations_.size());
+  std::vector<char> known(observations_.size(), 0);
   std::map<std::uint64_t, bool> all_same;  // program uid -> every record matched so far
   for (const ArchiveRecord& r : records_) {
     auto [it, inserted] = all_same.emplace(r.program_uid, true);
-    if (it->second && !same_behaviour(bids[r.observation], r.bid, tolerance)) it->second = false;
+    if (!it->second) continue;
+    if (!known[r.observation]) {
+      bids[r.observation] =
+          run_program(c, c.programs[0], memory.data(), observations_[r.observation].data());
+      known[r.observation] = 1;
+    }
+    if (!same_behaviour(bids[r.observation], r.bid, tolerance, match)) it->second = false;
   }
   for (const auto& [uid, same] : all_same)
     if (same) return false;

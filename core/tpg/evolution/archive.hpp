@@ -11,6 +11,12 @@
 
 namespace tpgx::tpg {
 
+// How the uniqueness test compares a new bid with an archived one (within the tolerance).
+enum class BidMatch {
+  kNonFiniteAlike,  // default rules: NaN matches NaN and an infinity the same infinity
+  kGegelati,        // GEGELATI's |a - b| <= tolerance: a NaN or infinite bid never matches
+};
+
 struct ArchiveRecord {
   std::uint32_t observation = 0;  // index into Archive::observations()
   std::uint64_t program_uid = 0;
@@ -26,7 +32,8 @@ class Archive {
   void add(const std::vector<std::vector<double>>& observations,
            const std::vector<ArchiveRecord>& records);
   // True when no archived program has the same bids as `program` on its archived observations.
-  bool is_unique(const Agent& shape, const Program& program, double tolerance = 1e-4) const;
+  bool is_unique(const Agent& shape, const Program& program, double tolerance = 1e-4,
+                 BidMatch match = BidMatch::kNonFiniteAlike) const;
 
   std::size_t size() const { return records_.size(); }
   const std::vector<std::vector<double>>& observations() const { return observations_; }

@@ -13,10 +13,20 @@ int TrainParams::initial_roots(int nb_actions) const {
                   nb_actions);
 }
 
+const char* evolution_mode_name(EvolutionMode mode) {
+  return mode == EvolutionMode::kGegelati14 ? "gegelati-1.4" : "tpg-explain";
+}
+
 TrainParams train_params_from_json(const nlohmann::json& doc, const std::string& origin) {
   TrainParams p;
   JsonFields top(doc, origin);
   constexpr int kBig = 1 << 30;
+  std::string evolution = evolution_mode_name(p.evolution);
+  top.read("evolution", evolution);
+  if (evolution == evolution_mode_name(EvolutionMode::kGegelati14))
+    p.evolution = EvolutionMode::kGegelati14;
+  else if (evolution != evolution_mode_name(EvolutionMode::kTpgExplain))
+    top.fail("evolution", "'" + evolution + "' is neither 'tpg-explain' nor 'gegelati-1.4'");
   top.read("ratioDeletedRoots", p.ratioDeletedRoots, 0.0, 1.0);
   top.read("nbGenerations", p.nbGenerations, 0, kBig);
   top.read("nbIterationsPerPolicyEvaluation", p.nbIterationsPerPolicyEvaluation, 1, kBig);
@@ -63,6 +73,15 @@ TrainParams train_params_from_json(const nlohmann::json& doc, const std::string&
   if (p.tpg.maxInitOutgoingEdges > p.tpg.maxOutgoingEdges)
     throw ConfigError(origin +
                       ": field 'mutation.tpg.maxInitOutgoingEdges': greater than maxOutgoingEdges");
+  if (p.evolution == EvolutionMode::kGegelati14) {
+    // GEGELATI's constants are int32 drawn in [minConstValue, maxConstValue] (it reads the two
+    // keys with asInt).
+    for (const auto& [key, value] : {std::pair{"minConstValue", p.prog.minConstValue},
+                                     std::pair{"maxConstValue", p.prog.maxConstValue}})
+      if (value != std::trunc(value) || std::fabs(value) > 2147483647.0)
+        throw ConfigError(origin + ": field 'mutation.prog." + key +
+                          "': must be a 32-bit integer with evolution 'gegelati-1.4'");
+  }
   return p;
 }
 
@@ -106,6 +125,7 @@ nlohmann::json train_params_to_json(const TrainParams& p) {
           {"minConstValue", p.prog.minConstValue},
           {"maxConstValue", p.prog.maxConstValue},
           {"pNewProgram", p.prog.pNewProgram}}}}}};
+  if (p.evolution != EvolutionMode::kTpgExplain) j["evolution"] = evolution_mode_name(p.evolution);
   if (p.doValidation) {
     j["nbValidationEpisodes"] = p.nbValidationEpisodes;
     j["nbValidatedRootsPerGeneration"] = p.nbValidatedRootsPerGeneration;

@@ -34,7 +34,18 @@ struct ProgramMutationParams {
   double pNewProgram = 0.0;
 };
 
+// Which rules evolve the population. kTpgExplain is this project's (docs/training.md, the default,
+// which every bundled agent and checkpoint was made with); kGegelati14 follows GEGELATI 1.4.0's
+// mutation, selection and archive rules one by one (params.json "evolution": "gegelati-1.4").
+enum class EvolutionMode { kTpgExplain, kGegelati14 };
+
+// "tpg-explain" or "gegelati-1.4".
+const char* evolution_mode_name(EvolutionMode mode);
+
 struct TrainParams {
+  // tpg-explain's key, written in params only when it is not the default, so every other run's
+  // parameters (in checkpoints and agents' provenance) read and write as before.
+  EvolutionMode evolution = EvolutionMode::kTpgExplain;
   double ratioDeletedRoots = 0.5;
   int nbGenerations = 500;
   int nbIterationsPerPolicyEvaluation = 5;

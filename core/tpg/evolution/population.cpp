@@ -4,6 +4,7 @@
 #include <set>
 
 #include "core/tpg/agent_file.hpp"
+#include "core/tpg/evolution/gegelati_population.hpp"
 #include "core/util/json_config.hpp"
 
 namespace tpgx::tpg {
@@ -32,6 +33,17 @@ std::vector<std::uint32_t> Population::root_teams() const {
   return roots;
 }
 
+std::vector<std::uint32_t> Population::root_actions() const {
+  std::vector<char> incoming(graph.actions.size(), 0);
+  for (const Team& t : graph.teams)
+    for (const Edge& e : t.edges)
+      if (!e.destination.is_team()) incoming[e.destination.index] = 1;
+  std::vector<std::uint32_t> roots;
+  for (std::uint32_t i = 0; i < graph.actions.size(); ++i)
+    if (!incoming[i]) roots.push_back(i);
+  return roots;
+}
+
 std::uint32_t Population::add_team(Team team) {
   graph.teams.push_back(std::move(team));
   teams.push_back({next_uid++, 0.0, 0});
@@ -48,6 +60,19 @@ int Population::team_of_uid(std::uint64_t uid) const {
   for (std::size_t i = 0; i < teams.size(); ++i)
     if (teams[i].uid == uid) return static_cast<int>(i);
   return -1;
+}
+
+std::optional<VertexRef> Population::vertex_of_uid(std::uint64_t uid) const {
+  if (const int team = team_of_uid(uid); team >= 0)
+    return VertexRef{VertexRef::kTeam, static_cast<std::uint32_t>(team)};
+  for (std::size_t a = 0; a < action_records.size(); ++a)
+    if (action_records[a].uid == uid)
+      return VertexRef{VertexRef::kAction, static_cast<std::uint32_t>(a)};
+  return std::nullopt;
+}
+
+const TeamRecord& Population::record_of(VertexRef vertex) const {
+  return vertex.is_team() ? teams[vertex.index] : action_records[vertex.index];
 }
 
 void Population::append(const Population& other) {
@@ -110,10 +135,17 @@ nlohmann::json Population::to_json() const {
   copy.roots = compute_roots(copy);
   nlohmann::json records = nlohmann::json::array();
   for (const TeamRecord& r : teams) records.push_back({r.uid, r.score_sum, r.evaluations});
-  return {{"graph", agent_to_json(copy)},
-          {"teams", records},
-          {"program_uids", program_uids},
-          {"next_uid", next_uid}};
+  nlohmann::json j = {{"graph", agent_to_json(copy)},
+                      {"teams", records},
+                      {"program_uids", program_uids},
+                      {"next_uid", next_uid}};
+  if (!action_records.empty()) {
+    nlohmann::json actions = nlohmann::json::array();
+    for (const TeamRecord& r : action_records)
+      actions.push_back({r.uid, r.score_sum, r.evaluations});
+    j["action_records"] = actions;
+  }
+  return j;
 }
 
 Population Population::from_json(const nlohmann::json& j) {
@@ -122,12 +154,21 @@ Population Population::from_json(const nlohmann::json& j) {
   for (const auto& r : j.at("teams"))
     p.teams.push_back({r.at(0).get<std::uint64_t>(), r.at(1).get<double>(), r.at(2).get<int>()});
   p.program_uids = j.at("program_uids").get<std::vector<std::uint64_t>>();
+  if (j.contains("action_records")) {
+    for (const auto& r : j.at("action_records"))
+      p.action_records.push_back(
+          {r.at(0).get<std::uint64_t>(), r.at(1).get<double>(), r.at(2).get<int>()});
+    if (p.action_records.size() != p.graph.actions.size())
+      throw std::invalid_argument("action_records: one record per action vertex expected");
+  }
   p.next_uid = j.at("next_uid").get<std::uint64_t>();
   return p;
 }
 
 Population initial_population(const TrainParams& params, const std::vector<std::string>& labels,
                               int observation_size, Rng& rng) {
+  if (params.evolution == EvolutionMode::kGegelati14)
+    return gegelati_initial_population(params, labels, observation_size, rng);
   Population pop;
   pop.graph.instruction_names = study_instruction_names();
   pop.graph.nb_registers = params.nbRegisters;
@@ -172,6 +213,8 @@ Program unique_mutation(const Population& pop, const Program& source, const Trai
   }
   return prog;
 }
+
+}  // namespace
 
 void mutate_team(Population& pop, std::uint32_t child,
                  const std::vector<std::uint32_t>& preexisting, const TrainParams& params,
@@ -231,11 +274,11 @@ void mutate_team(Population& pop, std::uint32_t child,
   }
 }
 
-}  // namespace
-
-void populate(Population& pop, const TrainParams& params, const Archive& archive, Rng& rng) {
+int populate(Population& pop, const TrainParams& params, const Archive& archive, Rng& rng) {
+  if (params.evolution == EvolutionMode::kGegelati14)
+    return gegelati_populate(pop, params, archive, rng);
   const std::vector<std::uint32_t> parents = pop.root_teams();
-  if (parents.empty()) return;
+  if (parents.empty()) return 0;
   std::vector<std::uint32_t> preexisting(pop.graph.teams.size());
   for (std::uint32_t i = 0; i < preexisting.size(); ++i) preexisting[i] = i;
   std::size_t nb_roots = parents.size();
@@ -250,6 +293,7 @@ void populate(Population& pop, const TrainParams& params, const Archive& archive
     // A child that points to a root team turns it into an inner team.
     nb_roots = pop.root_teams().size();
   }
+  return 0;
 }
 
 }  // namespace tpgx::tpg

@@ -3,6 +3,7 @@
 // program, a stable uid and the team's evaluation record, so scores survive the compaction that
 // follows every removal.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -26,15 +27,23 @@ struct Population {
   Agent graph;                              // every team; graph.roots is recomputed when needed
   std::vector<TeamRecord> teams;            // parallel to graph.teams
   std::vector<std::uint64_t> program_uids;  // parallel to graph.programs
+  // Evolution "gegelati-1.4" only (empty otherwise): the evaluation records of the action
+  // vertices, parallel to graph.actions. GEGELATI evaluates an action without incoming edges as
+  // a root and keeps its results while it lives (actions are never removed).
+  std::vector<TeamRecord> action_records;
   std::uint64_t next_uid = 1;
 
   ProgramShape shape() const;
-  std::vector<std::uint32_t> root_teams() const;  // ascending team index
+  std::vector<std::uint32_t> root_teams() const;    // ascending team index
+  std::vector<std::uint32_t> root_actions() const;  // actions without incoming edge, ascending
   std::uint32_t add_team(Team team);
   std::uint32_t add_program(Program program);
   // Removes the given teams, then every program no edge uses; keeps relative order.
   void remove_teams(const std::vector<std::uint32_t>& teams_to_remove);
   int team_of_uid(std::uint64_t uid) const;  // -1 when gone
+  // The team, or ("gegelati-1.4") the action vertex, with this uid; nullopt when gone.
+  std::optional<VertexRef> vertex_of_uid(std::uint64_t uid) const;
+  const TeamRecord& record_of(VertexRef vertex) const;
   // Appends another population's teams and programs after this one's (its edges renumbered),
   // each with a new uid and an empty score record: an island-model merge of independent runs.
   // Throws tpgx::ConfigError when instruction set, registers, constants, observation size or
@@ -51,8 +60,18 @@ Population initial_population(const TrainParams& params,
                               const std::vector<std::string>& action_labels, int observation_size,
                               Rng& rng);
 
+// The default rules' mutation of a fresh copy `child` (docs/training.md): edge deletions and
+// additions, then program mutations and destination changes. `preexisting` lists the teams that
+// existed before this generation's first copy (the only teams an edge may be sent to).
+void mutate_team(Population& pop, std::uint32_t child,
+                 const std::vector<std::uint32_t>& preexisting, const TrainParams& params,
+                 const Archive& archive, Rng& rng);
+
 // Step 1 of a generation: adds mutated copies of random root teams until there are nbRoots root
 // teams. New and mutated programs are re-mutated until the archive finds them unique.
-void populate(Population& pop, const TrainParams& params, const Archive& archive, Rng& rng);
+// With evolution "gegelati-1.4" it follows GEGELATI's populateTPG (gegelati_population.hpp).
+// Returns, with "gegelati-1.4", how many new programs were accepted without the archive finding
+// them unique (the bounded re-mutation gave up; GEGELATI has no bound); 0 with the default rules.
+int populate(Population& pop, const TrainParams& params, const Archive& archive, Rng& rng);
 
 }  // namespace tpgx::tpg

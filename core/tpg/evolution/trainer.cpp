@@ -7,8 +7,13 @@
 #include <set>
 #include <thread>
 
+#include <mutex>
+
 #include "core/tpg/compiled_agent.hpp"
 #include "core/tpg/decision.hpp"
+#include "core/tpg/evolution/evaluation_episode.hpp"
+#include "core/tpg/evolution/gegelati_population.hpp"
+#include "core/tpg/evolution/selection_rules.hpp"
 
 namespace tpgx::tpg {
 
@@ -22,27 +27,14 @@ enum StreamTag : std::uint64_t {
   kValidationSeedStream = 5
 };
 
-// Collects the raw bids of one decision, for the archive.
-struct BidRecorder {
-  std::vector<std::pair<std::uint32_t, double>>* out;
-  void on_team(std::uint32_t) {}
-  void on_program(std::uint32_t program, double raw) { out->emplace_back(program, raw); }
-  void on_edge(std::uint32_t, std::uint32_t, double) {}
-  void on_winner(std::uint32_t, std::uint32_t) {}
-};
-
+// One evaluation job: an episode of a root (a team, or with evolution "gegelati-1.4" also an
+// action without incoming edge) and the record its result goes to.
 struct Job {
-  std::uint32_t team;
+  VertexRef root;
+  TeamRecord* record;
   int iteration;
 };
 
-struct JobResult {
-  double score = 0;
-  std::uint64_t steps = 0;
-  // Reservoir sample of decisions: observation and the bids of every program it ran.
-  std::vector<std::vector<double>> observations;
-  std::vector<std::vector<std::pair<std::uint32_t, double>>> bids;
-};
 // Runs `worker` on `threads` threads (the calling one included, never more threads than jobs);
 // each worker takes jobs from a shared counter, so results must be stored by job index.
 template <class Worker>
@@ -82,13 +74,15 @@ GenerationReport Trainer::run_generation() {
   report.generation = generation_;
   Rng populate_rng(
       hash_seq({kPopulateStream, setup_.run_seed, static_cast<std::uint64_t>(generation_)}));
-  populate(population_, setup_.params, archive_, populate_rng);
+  report.uniqueness_give_ups = populate(population_, setup_.params, archive_, populate_rng);
   evaluate(report);
   decimate();
   keep_best_by_training_score();
+  const bool gegelati = setup_.params.evolution == EvolutionMode::kGegelati14;
   if (setup_.params.doValidation) validate(report);
   report.best_ever = best_score();
-  report.nb_roots = static_cast<int>(population_.root_teams().size());
+  report.nb_roots = static_cast<int>(gegelati ? gegelati_root_count(population_)
+                                              : population_.root_teams().size());
   report.nb_teams = static_cast<int>(population_.graph.teams.size());
   report.nb_programs = static_cast<int>(population_.graph.programs.size());
   ++generation_;
@@ -98,20 +92,16 @@ GenerationReport Trainer::run_generation() {
 
 void Trainer::keep_best_by_training_score() {
   // Keep the best root until a root scores strictly higher or it is removed.
-  const auto roots = population_.root_teams();
-  int kept = population_.team_of_uid(best_uid_);
-  for (std::uint32_t r : roots) {
-    const TeamRecord& rec = population_.teams[r];
-    if (rec.evaluations == 0) continue;
-    if (kept < 0 || rec.score() > population_.teams[static_cast<std::size_t>(kept)].score()) {
-      kept = static_cast<int>(r);
-      best_generation_ = generation_;
-    }
+  const std::optional<VertexRef> candidate =
+      best_root_candidate(population_, setup_.params.evolution);
+  if (!candidate) return;
+  std::optional<VertexRef> kept = population_.vertex_of_uid(best_uid_);
+  if (replaces_kept_root(population_, kept, *candidate)) {
+    kept = candidate;
+    best_generation_ = generation_;
   }
-  if (kept >= 0) {
-    best_uid_ = population_.teams[static_cast<std::size_t>(kept)].uid;
-    best_score_ = population_.teams[static_cast<std::size_t>(kept)].score();
-  }
+  best_uid_ = population_.record_of(*kept).uid;
+  best_score_ = population_.record_of(*kept).score();
 }
 
 void Trainer::validate(GenerationReport& report) {
@@ -167,63 +157,57 @@ void Trainer::validate(GenerationReport& report) {
 
 void Trainer::evaluate(GenerationReport& report) {
   const TrainParams& p = setup_.params;
-  const std::vector<std::uint32_t> roots = population_.root_teams();
+  const bool gegelati = p.evolution == EvolutionMode::kGegelati14;
+  // GEGELATI's root order: the action vertices (made first) before the teams.
+  std::vector<std::pair<VertexRef, TeamRecord*>> roots;
+  if (gegelati)
+    for (std::uint32_t a : population_.root_actions())
+      roots.emplace_back(VertexRef{VertexRef::kAction, a}, &population_.action_records[a]);
+  for (std::uint32_t t : population_.root_teams())
+    roots.emplace_back(VertexRef{VertexRef::kTeam, t}, &population_.teams[t]);
   std::vector<Job> jobs;
-  for (std::uint32_t r : roots) {
-    if (population_.teams[r].evaluations >= p.maxNbEvaluationPerPolicy) continue;
-    for (int i = 0; i < p.nbIterationsPerPolicyEvaluation; ++i) jobs.push_back({r, i});
+  for (const auto& [root, record] : roots) {
+    if (record->evaluations >= p.maxNbEvaluationPerPolicy) continue;
+    for (int i = 0; i < p.nbIterationsPerPolicyEvaluation; ++i) jobs.push_back({root, record, i});
   }
   const CompiledAgent compiled = compile_agent(population_.graph);
-  std::vector<JobResult> results(jobs.size());
+  std::vector<EpisodeResult> results(jobs.size());
+  const bool archiving = p.archiveSize > 0 && p.archivingProbability > 0 && !jobs.empty();
   const std::size_t reservoir =
-      (p.archiveSize > 0 && p.archivingProbability > 0 && !jobs.empty())
-          ? (static_cast<std::size_t>(p.archiveSize) + jobs.size() - 1) / jobs.size()
-          : 0;
+      archiving ? (static_cast<std::size_t>(p.archiveSize) + jobs.size() - 1) / jobs.size() : 0;
+  // GEGELATI's archive keeps the newest archiveSize records of the generation: a finished job's
+  // records are freed once later finished jobs hold that many (they could never reach it).
+  std::mutex finished_mutex;
+  std::vector<std::size_t> finished_records(jobs.size(), 0);
+  std::vector<char> finished(jobs.size(), 0);
+  auto forget_unreachable = [&](std::size_t job) {
+    std::lock_guard lock(finished_mutex);
+    finished[job] = 1;
+    finished_records[job] = results[job].record_count();
+    std::size_t later = 0;
+    for (std::size_t k = jobs.size(); k-- > 0;) {
+      if (!finished[k]) continue;
+      if (later >= static_cast<std::size_t>(p.archiveSize)) results[k].forget_records();
+      later += finished_records[k];
+    }
+  };
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     auto env = setup_.make_environment();
     DecisionState state(compiled);
-    std::vector<std::pair<std::uint32_t, double>> scratch;
     for (std::size_t j = next++; j < jobs.size(); j = next++) {
       const Job& job = jobs[j];
-      JobResult& out = results[j];
-      Rng rng(
-          hash_seq({kEvalStream, setup_.run_seed, static_cast<std::uint64_t>(generation_),
-                    population_.teams[job.team].uid, static_cast<std::uint64_t>(job.iteration)}));
-      env->reset(training_seed(setup_.run_seed, generation_, job.iteration));
-      const VertexRef root{VertexRef::kTeam, job.team};
-      std::uint64_t step = 0;
-      bool done = false;
-      while (!done && step < static_cast<std::uint64_t>(p.maxNbActionsPerEval)) {
-        ++step;
-        // Reservoir sampling over the job's decisions (slot chosen before deciding).
-        std::size_t slot = SIZE_MAX;
-        if (reservoir > 0) {
-          if (step <= reservoir)
-            slot = static_cast<std::size_t>(step - 1);
-          else if (const std::uint64_t k = rng.below(step); k < reservoir)
-            slot = static_cast<std::size_t>(k);
-        }
-        Decision d;
-        if (slot == SIZE_MAX) {
-          d = decide(compiled, state, root, env->observation());
-        } else {
-          scratch.clear();
-          BidRecorder recorder{&scratch};
-          const double* obs = env->observation();
-          d = decide(compiled, state, root, obs, recorder);
-          if (slot >= out.observations.size()) {
-            out.observations.emplace_back(obs, obs + compiled.observation_size);
-            out.bids.push_back(scratch);
-          } else {
-            out.observations[slot].assign(obs, obs + compiled.observation_size);
-            out.bids[slot] = scratch;
-          }
-        }
-        done = env->step(d.action_id);
+      Rng rng(hash_seq({kEvalStream, setup_.run_seed, static_cast<std::uint64_t>(generation_),
+                        job.record->uid, static_cast<std::uint64_t>(job.iteration)}));
+      const std::uint64_t forest = training_seed(setup_.run_seed, generation_, job.iteration);
+      if (!gegelati) {
+        run_sampled_episode(compiled, state, *env, job.root, forest, p.maxNbActionsPerEval,
+                            reservoir, rng, results[j]);
+      } else {
+        run_recorded_episode(compiled, state, *env, job.root, forest, p.maxNbActionsPerEval,
+                             archiving ? p.archivingProbability : 0.0, rng, results[j]);
+        if (archiving) forget_unreachable(j);
       }
-      out.score = env->score();
-      out.steps = step;
     }
   };
   run_workers(setup_.threads, jobs.size(), worker);
@@ -232,7 +216,7 @@ void Trainer::evaluate(GenerationReport& report) {
   std::vector<std::vector<double>> observations;
   std::vector<ArchiveRecord> records;
   for (std::size_t j = 0; j < jobs.size(); ++j) {
-    TeamRecord& rec = population_.teams[jobs[j].team];
+    TeamRecord& rec = *jobs[j].record;
     rec.score_sum += results[j].score;
     rec.evaluations += 1;
     report.env_steps += results[j].steps;
@@ -246,8 +230,8 @@ void Trainer::evaluate(GenerationReport& report) {
   archive_.add(observations, records);
   double sum = 0, best = -1e300, worst = 1e300;
   int counted = 0;
-  for (std::uint32_t r : roots) {
-    const TeamRecord& rec = population_.teams[r];
+  for (const auto& [root, record] : roots) {
+    const TeamRecord& rec = *record;
     if (rec.evaluations == 0) continue;
     sum += rec.score();
     best = std::max(best, rec.score());
@@ -259,17 +243,7 @@ void Trainer::evaluate(GenerationReport& report) {
   report.mean_score = counted ? sum / counted : 0;
 }
 
-void Trainer::decimate() {
-  std::vector<std::uint32_t> roots = population_.root_teams();
-  std::stable_sort(roots.begin(), roots.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return population_.teams[a].score() < population_.teams[b].score();
-  });
-  std::size_t count = static_cast<std::size_t>(
-      std::floor(setup_.params.ratioDeletedRoots * setup_.params.tpg.nbRoots));
-  count = std::min(count, roots.empty() ? 0 : roots.size() - 1);
-  roots.resize(count);
-  population_.remove_teams(roots);
-}
+void Trainer::decimate() { population_.remove_teams(teams_to_remove(population_, setup_.params)); }
 
 double Trainer::best_score() const {
   return setup_.params.doValidation ? validated_best_score_ : best_score_;
@@ -285,11 +259,9 @@ Agent Trainer::best_agent() const {
                                       {"seeds", "validation_seed(run_seed, episode)"}};
     return agent;
   }
-  const int team = population_.team_of_uid(best_uid_);
-  if (team < 0) throw std::runtime_error("no evaluated root yet");
-  return with_provenance(
-      extract_policy(population_.graph, {VertexRef::kTeam, static_cast<std::uint32_t>(team)}),
-      population_.teams[static_cast<std::size_t>(team)]);
+  const std::optional<VertexRef> kept = population_.vertex_of_uid(best_uid_);
+  if (!kept) throw std::runtime_error("no evaluated root yet");
+  return with_provenance(extract_policy(population_.graph, *kept), population_.record_of(*kept));
 }
 
 nlohmann::json Trainer::run_identity() const {

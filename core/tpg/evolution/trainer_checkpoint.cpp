@@ -149,6 +149,7 @@ void Trainer::start_from_populations(const std::vector<std::filesystem::path>& c
                           ": field 'population': its observation size or action count differs "
                           "from this environment's");
       for (TeamRecord& rec : pop.teams) rec = TeamRecord{rec.uid, 0.0, 0};
+      for (TeamRecord& rec : pop.action_records) rec = TeamRecord{rec.uid, 0.0, 0};
       if (k == 0)
         merged = std::move(pop);
       else
@@ -163,6 +164,13 @@ void Trainer::start_from_populations(const std::vector<std::filesystem::path>& c
       throw ConfigError(origin + ": field 'population': " + e.what());
     }
   }
+  // Only "gegelati-1.4" keeps records of action vertices (both runs have the same rules: the
+  // parameters, "evolution" included, were compared above).
+  if (setup_.params.evolution != EvolutionMode::kGegelati14)
+    merged.action_records.clear();
+  else
+    while (merged.action_records.size() < merged.graph.actions.size())
+      merged.action_records.push_back({merged.next_uid++, 0.0, 0});
   population_ = std::move(merged);
   archive_ = Archive(static_cast<std::size_t>(setup_.params.archiveSize));
   best_uid_ = 0;

@@ -1,0 +1,28 @@
+#pragma once
+// Steps 3 and 4 of a generation as pure functions of the population: which root teams the
+// removal step takes out, and which root may replace the kept best one. Both rule sets live here
+// (docs/training.md): the default, and GEGELATI 1.4.0's (learningAgent.cpp: decimateWorstRoots,
+// updateEvaluationRecords) for evolution "gegelati-1.4".
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/tpg/evolution/params.hpp"
+#include "core/tpg/evolution/population.hpp"
+
+namespace tpgx::tpg {
+
+// The floor(ratioDeletedRoots * nbRoots) root teams with the lowest scores, ties in root order
+// (oldest first); action vertices are never removed nor counted. The default rules keep at least
+// one root team; GEGELATI's may remove them all (its next populate then re-creates the graph).
+std::vector<std::uint32_t> teams_to_remove(const Population& pop, const TrainParams& params);
+
+// The evaluated root with the highest score. Default rules: root teams only, the first of equal
+// scores. GEGELATI: actions without incoming edge too, and the last of equal scores in its root
+// order (actions, then teams oldest first). nullopt when no root has been evaluated.
+std::optional<VertexRef> best_root_candidate(const Population& pop, EvolutionMode mode);
+
+// Both rule sets keep the best root until it is gone or the candidate scores strictly higher.
+bool replaces_kept_root(const Population& pop, std::optional<VertexRef> kept, VertexRef candidate);
+
+}  // namespace tpgx::tpg
