@@ -18,6 +18,8 @@
 #include "core/tpg/gegelati_dot.hpp"
 #include "core/util/csv.hpp"
 #include "core/util/json_config.hpp"
+#include "core/util/run_statistics.hpp"
+#include "core/util/run_table.hpp"
 #if TPGX_FUZZ_HAVE_EXPLAIN
 #include "explain/trace_json.hpp"
 #endif
@@ -93,6 +95,23 @@ inline void run_observation_csv(const std::string& input) {
     const ObservationTable table = parse_observation_csv(input.substr(1), "fuzz.csv", width);
     check(width == 0 || table.values.empty() || table.width == width, "width as asked");
     check(table.width == 0 || table.values.size() % table.width == 0, "whole rows");
+  } catch (const ConfigError&) {}
+}
+
+// Run tables (docs/run-table-format.md): accepted tables write back to an equal table, and every
+// figure column aggregates (seed-stats) without error.
+inline void run_run_table(const std::string& text) {
+  try {
+    const RunTable table = parse_run_table(text, "runs.csv");
+    const std::string written = run_table_to_csv(table);
+    check(run_table_to_csv(parse_run_table(written, "again.csv")) == written,
+          "run table round trip");
+    for (std::size_t f = 0; f < table.figure_columns.size() && !table.rows.empty(); ++f) {
+      std::vector<double> values;
+      for (const RunTable::Row& row : table.rows) values.push_back(row.figures[f]);
+      const RunSummary s = summarize_runs(values, {20, 0.95, 0});
+      check(s.min <= s.median && s.median <= s.max, "median within the range");
+    }
   } catch (const ConfigError&) {}
 }
 

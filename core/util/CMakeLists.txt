@@ -6,6 +6,8 @@ add_library(tpgx_util STATIC
   cbor_file.cpp
   memory_policy.cpp
   seed_range.cpp
+  run_table.cpp
+  run_statistics.cpp
   graphviz_lock.cpp)
 target_include_directories(tpgx_util PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(OpenSSL REQUIRED)

@@ -45,16 +45,11 @@ ObservationTable parse_observation_csv(const std::string& text, const std::strin
                                        std::size_t expected_width) {
   ObservationTable table;
   table.width = expected_width;
-  std::size_t pos = 0;
-  std::size_t line_no = 0;
+  TextLines lines(text);
+  std::string_view line;
   std::string cell;
-  while (pos < text.size()) {
-    std::size_t eol = text.find('\n', pos);
-    if (eol == std::string::npos) eol = text.size();
-    std::string_view line(text.data() + pos, eol - pos);
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    ++line_no;
-    pos = eol + 1;
+  while (lines.next(line)) {
+    const std::size_t line_no = lines.number();
     if (line.empty()) continue;
     std::size_t count = 0;
     std::size_t start = 0;

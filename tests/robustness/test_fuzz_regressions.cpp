@@ -24,6 +24,7 @@ const std::map<std::string, std::function<void(const std::string&)>>& targets() 
     {"forest_config", fuzz::run_forest_config},
     {"gegelati_dot", fuzz::run_gegelati_dot},
     {"observation_csv", fuzz::run_observation_csv},
+    {"run_table", fuzz::run_run_table},
 #if TPGX_FUZZ_HAVE_EXPLAIN
     {"trace_json", fuzz::run_trace_json},
 #endif
