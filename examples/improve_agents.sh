@@ -26,8 +26,9 @@ for setup in $SETUPS; do
   best_seed=""; best_acc=-1
   for seed in $SEEDS; do
     ck="$OUT/checkpoints/$setup-$seed"
-    if [ "$seed" = 1 ] && [ -f "$STUDY/checkpoints/$setup/checkpoint.cbor" ] && [ ! -f "$ck/checkpoint.cbor" ]; then
-      mkdir -p "$ck" && cp "$STUDY/checkpoints/$setup/checkpoint.cbor" "$ck/"
+    study_ck="$STUDY/tpg-explain/checkpoints/$setup-1/checkpoint.cbor"  # reproduce_study.sh's seed 1
+    if [ "$seed" = 1 ] && [ -f "$study_ck" ] && [ ! -f "$ck/checkpoint.cbor" ]; then
+      mkdir -p "$ck" && cp "$study_ck" "$ck/"
     fi
     start=$(date +%s)
     "$CLI" train --env "examples/envs/$setup.json" --params "$PARAMS" --seed "$seed" --threads "$THREADS" \
