@@ -14,6 +14,8 @@ add_library(tpgx_util STATIC
   cbor_file.cpp
   memory_policy.cpp
   seed_range.cpp
+  run_table.cpp
+  run_statistics.cpp
   graphviz_lock.cpp
   ${TPGX_BUILD_INFO})
 add_dependencies(tpgx_util tpgx_build_info)
