@@ -37,6 +37,13 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 CONFIG REQUIRED)
+# Open MPI for training over several processes (core/dist): optional, on when found.
+find_package(MPI COMPONENTS CXX QUIET)
+option(TPGX_MPI "Train over Open MPI processes (mpirun; docs/distributed.md)" ${MPI_CXX_FOUND})
+if(TPGX_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "TPGX_MPI is ON but no MPI was found (Debian: libopenmpi-dev openmpi-bin)")
+endif()
+message(STATUS "tpg-explain: distributed training over MPI ${TPGX_MPI}")
 
 # Where the GEGELATI fixtures live (read in place, never copied).
 set(TPGX_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared specification folder")

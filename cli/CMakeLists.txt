@@ -9,7 +9,7 @@ target_compile_definitions(tpg-explain PRIVATE TPGX_VERSION="${PROJECT_VERSION}"
 target_link_libraries(tpg-explain PRIVATE tpgx_forest tpgx_tpg tpgx_util CLI11::CLI11 Threads::Threads)
 # Later layers link here as they appear (explain, render, webview).
 target_link_libraries(tpg-explain PRIVATE tpgx_train)
-foreach(lib tpgx_explain tpgx_render tpgx_webview tpgx_ppo)
+foreach(lib tpgx_explain tpgx_render tpgx_webview tpgx_ppo tpgx_dist)
   if(TARGET ${lib})
     target_link_libraries(tpg-explain PRIVATE ${lib})
   endif()

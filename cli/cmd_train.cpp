@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -16,6 +17,7 @@
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
 #include "cli/ppo_commands.hpp"
+#include "cli/process_context.hpp"
 #include "core/forest/config.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/evolution/trainer.hpp"
@@ -29,6 +31,7 @@ namespace tpgx::cli {
 namespace {
 
 std::atomic<bool> g_stop{false};
+std::ostream g_silent(nullptr);  // what processes other than rank 0 print to
 // Learning curves evaluate on the study's forests (never used for a choice).
 constexpr std::uint64_t kCurveLastSeed = 99;
 constexpr const char* kCurveSeeds = "0..99";
@@ -52,6 +55,9 @@ std::string format_duration(double s) {
 
 int run_train(const TrainOptions& o) {
   if (o.algo == "ppo") {
+    if (mpi_session().size() > 1)
+      throw AgreedError(
+          "--algo ppo trains in one process (at most 2 threads): run it without mpirun");
     PpoTrainRequest r;
     r.env = o.env;
     r.config = o.ppo_config;
@@ -65,58 +71,80 @@ int run_train(const TrainOptions& o) {
     r.json = o.json;
     return run_ppo_training(r);
   }
-  if (o.params.empty()) throw tpgx::ConfigError("--params: required for --algo tpg");
-  const forest::ForestConfig env = forest::load_forest_config(o.env);
-  tpg::TrainParams params = tpg::load_train_params(o.params);
-  if (o.generations >= 0) params.nbGenerations = o.generations;
-  if (params.tpg.nbActions != 0 && params.tpg.nbActions != env.nb_actions)
-    throw tpgx::ConfigError(
-        o.params + ": field 'mutation.tpg.nbActions': " + std::to_string(params.tpg.nbActions) +
-        " does not match the environment's " + std::to_string(env.nb_actions) + " actions");
-  if (params.maxNbActionsPerEval > env.max_steps)
-    std::cerr << "note: maxNbActionsPerEval " << params.maxNbActionsPerEval
-              << " > the environment's max_steps " << env.max_steps << ": episodes end at "
-              << env.max_steps << "\n";
+  // Under mpirun every process prepares the same run; a failure on any of them (a file missing
+  // on one node) ends them all with its message instead of leaving the others waiting.
+  const dist::MpiSession& session = mpi_session();
+  std::ostream& log = is_lead_process() ? std::cerr : g_silent;
+  std::unique_ptr<tpg::Trainer> trainer_owner;
+  forest::ForestConfig env;
+  tpg::TrainParams params;
   tpg::TrainerSetup setup;
-  setup.params = params;
-  setup.make_environment = train::forest_environment_factory(env);
-  setup.run_seed = o.seed;
-  setup.threads = worker_threads(o.threads > 0 ? o.threads : params.nbThreads);
-  setup.environment_description = forest::forest_config_to_json(env);
-  tpg::Trainer trainer(setup);
-
   std::filesystem::path checkpoint;
-  bool resumed = false;
-  if (!o.checkpoint_dir.empty()) {
-    checkpoint = std::filesystem::path(o.checkpoint_dir) / "checkpoint.cbor";
-    if (o.resume && std::filesystem::exists(checkpoint)) {
-      trainer.load_checkpoint(checkpoint);
-      resumed = true;
-      std::cerr << "resumed from " << checkpoint.string() << " after generation "
-                << trainer.generation() << "\n";
+  std::string setup_error;
+  try {
+    if (o.params.empty()) throw tpgx::ConfigError("--params: required for --algo tpg");
+    env = forest::load_forest_config(o.env);
+    params = tpg::load_train_params(o.params);
+    if (o.generations >= 0) params.nbGenerations = o.generations;
+    if (params.tpg.nbActions != 0 && params.tpg.nbActions != env.nb_actions)
+      throw tpgx::ConfigError(
+          o.params + ": field 'mutation.tpg.nbActions': " + std::to_string(params.tpg.nbActions) +
+          " does not match the environment's " + std::to_string(env.nb_actions) + " actions");
+    if (params.maxNbActionsPerEval > env.max_steps)
+      log << "note: maxNbActionsPerEval " << params.maxNbActionsPerEval
+          << " > the environment's max_steps " << env.max_steps << ": episodes end at "
+          << env.max_steps << "\n";
+    setup.params = params;
+    setup.make_environment = train::forest_environment_factory(env);
+    setup.run_seed = o.seed;
+    setup.threads = worker_threads(o.threads > 0 ? o.threads : params.nbThreads);
+    setup.environment_description = forest::forest_config_to_json(env);
+    setup.distribution = session.distribution();
+    trainer_owner = std::make_unique<tpg::Trainer>(setup);
+    tpg::Trainer& trainer = *trainer_owner;
+    bool resumed = false;
+    if (!o.checkpoint_dir.empty()) {
+      checkpoint = std::filesystem::path(o.checkpoint_dir) / "checkpoint.cbor";
+      if (o.resume && std::filesystem::exists(checkpoint)) {
+        trainer.load_checkpoint(checkpoint);
+        resumed = true;
+        log << "resumed from " << checkpoint.string() << " after generation "
+            << trainer.generation() << "\n";
+      }
+    } else if (o.resume) {
+      throw tpgx::ConfigError("--resume: needs --checkpoint DIR");
     }
-  } else if (o.resume) {
-    throw tpgx::ConfigError("--resume: needs --checkpoint DIR");
+    // A resumed run's checkpoint already holds the taken-over population (and says so).
+    if (!o.init_population.empty() && !resumed) {
+      trainer.start_from_populations({o.init_population.begin(), o.init_population.end()});
+      log << "starting from the population" << (o.init_population.size() > 1 ? "s" : "") << " of";
+      for (const std::string& path : o.init_population) log << " " << path;
+      log << "\n";
+    }
+    if (!o.checkpoint_dir.empty() && is_lead_process())
+      std::filesystem::create_directories(o.checkpoint_dir);
+  } catch (const std::exception& e) {
+    setup_error = e.what();
+    if (setup_error.empty()) setup_error = "setup failed";
   }
-  // A resumed run's checkpoint already holds the taken-over population (and says so).
-  if (!o.init_population.empty() && !resumed) {
-    trainer.start_from_populations({o.init_population.begin(), o.init_population.end()});
-    std::cerr << "starting from the population" << (o.init_population.size() > 1 ? "s" : "")
-              << " of";
-    for (const std::string& path : o.init_population) std::cerr << " " << path;
-    std::cerr << "\n";
+  if (const std::string agreed = session.agree(setup_error); !agreed.empty()) {
+    if (session.size() > 1) throw AgreedError(agreed);
+    throw tpgx::ConfigError(agreed);
   }
-  if (!o.checkpoint_dir.empty()) std::filesystem::create_directories(o.checkpoint_dir);
+  tpg::Trainer& trainer = *trainer_owner;
+  if (session.size() > 1)
+    log << "training over " << session.size() << " processes x " << setup.threads << " threads\n";
 
   // The learning curve: the kept root on the study's forests after every generation (evaluated
   // again only when the kept policy changed: the same policy gives the same figures).
   train::LearningCurve curve;
-  if (!o.curve.empty()) {
+  const bool with_curve = !o.curve.empty() && is_lead_process();
+  if (with_curve) {
     curve = train::resume_learning_curve(o.curve, "tpg", kCurveSeeds, trainer.generation());
     if (trainer.generation() > 0 &&
         (curve.points.empty() || curve.points.back().iteration != trainer.generation()))
-      std::cerr << "note: " << o.curve << " has no point for generation " << trainer.generation()
-                << ": its environment steps restart from the last point it has\n";
+      log << "note: " << o.curve << " has no point for generation " << trainer.generation()
+          << ": its environment steps restart from the last point it has\n";
   }
   std::optional<tpg::Agent> curve_policy;
   train::EvalSummary curve_eval;
@@ -127,12 +155,14 @@ int run_train(const TrainOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const int first = trainer.generation();
   const double wall_before = curve.points.empty() ? 0 : curve.points.back().wall_seconds;
-  while (trainer.generation() < params.nbGenerations && !g_stop) {
+  // A stop request may reach the processes of an MPI job at different moments: they agree before
+  // every generation, so all stop after the same one.
+  while (trainer.generation() < params.nbGenerations && !(g_stop = session.any(g_stop))) {
     const tpg::GenerationReport r = trainer.run_generation();
-    if (!checkpoint.empty()) trainer.save_checkpoint(checkpoint);
+    if (!checkpoint.empty() && is_lead_process()) trainer.save_checkpoint(checkpoint);
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (!o.curve.empty()) {
+    if (with_curve) {
       tpg::Agent kept = trainer.best_agent();
       if (!curve_policy || !curve_policy->same_graph(kept)) {
         curve_eval =
@@ -155,10 +185,10 @@ int run_train(const TrainOptions& o) {
         r.best_ever, steps_per_s, format_duration(elapsed).c_str(),
         format_duration(remaining).c_str());
     if (tty)
-      std::cerr << "\r\033[K" << line << std::flush;
+      log << "\r\033[K" << line << std::flush;
     else
-      std::cerr << line << "\n";
-    if (o.json) {
+      log << line << "\n";
+    if (o.json && is_lead_process()) {
       nlohmann::json j = {{"generation", r.generation}, {"best", r.best_score},
                           {"mean", r.mean_score},       {"min", r.min_score},
                           {"kept_best", r.best_ever},   {"env_steps", r.env_steps},
@@ -169,22 +199,25 @@ int run_train(const TrainOptions& o) {
       if (params.doValidation) j["validated"] = r.validated;
       if (params.evolution == tpg::EvolutionMode::kGegelati14)
         j["uniqueness_give_ups"] = r.uniqueness_give_ups;
+      if (session.size() > 1) {
+        j["processes"] = session.size();
+        j["exchanged_bytes"] = r.exchanged_bytes;
+      }
       std::cout << j.dump() << std::endl;
     }
   }
-  if (tty) std::cerr << "\n";
+  if (tty) log << "\n";
   if (g_stop) {
-    std::cerr << "interrupted after generation " << trainer.generation()
-              << (checkpoint.empty()
-                      ? " (no --checkpoint: nothing saved)\n"
-                      : "; resume with --checkpoint " + o.checkpoint_dir + " --resume\n");
+    log << "interrupted after generation " << trainer.generation()
+        << (checkpoint.empty() ? " (no --checkpoint: nothing saved)\n"
+                               : "; resume with --checkpoint " + o.checkpoint_dir + " --resume\n");
     return 130;
   }
   const tpg::Agent agent = trainer.best_agent();
-  tpg::save_agent(agent, o.output);
-  std::cerr << "wrote " << o.output << (params.doValidation ? ": validation score " : ": score ")
-            << trainer.best_score() << ", " << agent.teams.size() << " teams, "
-            << agent.programs.size() << " programs\n";
+  if (is_lead_process()) tpg::save_agent(agent, o.output);
+  log << "wrote " << o.output << (params.doValidation ? ": validation score " : ": score ")
+      << trainer.best_score() << ", " << agent.teams.size() << " teams, " << agent.programs.size()
+      << " programs\n";
   return kOk;
 }
 

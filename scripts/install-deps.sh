@@ -10,6 +10,7 @@ packages=(
   libgraphviz-dev graphviz libosmesa6-dev libpng-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   chromium                                            # browser tests of the HTML report
+  libopenmpi-dev openmpi-bin                          # training over several processes (core/dist)
 )
 # Node.js and npm drive the browser tests. Debian's nodejs and npm packages are used unless a
 # Node.js with npm is already installed (another packaging of nodejs conflicts with Debian's npm).

@@ -18,6 +18,7 @@ target_sources(tpgx_tpg PRIVATE
   evolution/population.cpp
   evolution/gegelati_population.cpp
   evolution/evaluation_episode.cpp
+  evolution/result_codec.cpp
   evolution/trainer.cpp
   evolution/selection_rules.cpp
   evolution/trainer_checkpoint.cpp)

@@ -13,6 +13,7 @@
 #include "core/tpg/decision.hpp"
 #include "core/tpg/evolution/evaluation_episode.hpp"
 #include "core/tpg/evolution/gegelati_population.hpp"
+#include "core/tpg/evolution/result_codec.hpp"
 #include "core/tpg/evolution/selection_rules.hpp"
 
 namespace tpgx::tpg {
@@ -44,6 +45,10 @@ void run_workers(int threads, std::size_t jobs, const Worker& worker) {
   for (int t = 1; t < n; ++t) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+}
+// The jobs this process runs (all of them when it is alone).
+bool runs_here(const JobDistribution* distribution, std::size_t job) {
+  return !distribution || distribution->owner(job) == distribution->rank();
 }
 }  // namespace
 
@@ -130,6 +135,7 @@ void Trainer::validate(GenerationReport& report) {
     auto env = setup_.make_environment();
     DecisionState state(compiled);
     for (std::size_t j = next++; j < scores.size(); j = next++) {
+      if (!runs_here(setup_.distribution.get(), j)) continue;
       const VertexRef root{VertexRef::kTeam, candidates[j / episodes]};
       env->reset(validation_seed(setup_.run_seed, static_cast<int>(j % episodes)));
       bool done = false;
@@ -138,6 +144,16 @@ void Trainer::validate(GenerationReport& report) {
       scores[j] = env->score();
     }
   });
+  if (JobDistribution* d = setup_.distribution.get()) {
+    std::vector<std::string> shared(scores.size());
+    for (std::size_t j = 0; j < scores.size(); ++j)
+      if (runs_here(d, j)) shared[j] = encode_scores({scores[j]});
+    d->share(shared);
+    for (std::size_t j = 0; j < scores.size(); ++j) {
+      report.exchanged_bytes += shared[j].size();
+      scores[j] = decode_scores(shared[j]).at(0);
+    }
+  }
   // Candidates are in training-score order, so a tie goes to the better training score.
   for (std::size_t c = 0; c < candidates.size(); ++c) {
     double sum = 0;
@@ -196,6 +212,7 @@ void Trainer::evaluate(GenerationReport& report) {
     auto env = setup_.make_environment();
     DecisionState state(compiled);
     for (std::size_t j = next++; j < jobs.size(); j = next++) {
+      if (!runs_here(setup_.distribution.get(), j)) continue;
       const Job& job = jobs[j];
       Rng rng(hash_seq({kEvalStream, setup_.run_seed, static_cast<std::uint64_t>(generation_),
                         job.record->uid, static_cast<std::uint64_t>(job.iteration)}));
@@ -211,6 +228,18 @@ void Trainer::evaluate(GenerationReport& report) {
     }
   };
   run_workers(setup_.threads, jobs.size(), worker);
+  if (JobDistribution* d = setup_.distribution.get()) {
+    // Every process learns every result, bit for bit, before anything depends on them.
+    std::vector<std::string> shared(jobs.size());
+    for (std::size_t j = 0; j < jobs.size(); ++j)
+      if (runs_here(d, j)) shared[j] = encode_result(results[j]);
+    d->share(shared);
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+      report.exchanged_bytes += shared[j].size();
+      if (!runs_here(d, j))
+        results[j] = decode_result(shared[j], static_cast<std::size_t>(compiled.observation_size));
+    }
+  }
 
   // Combine in job order: scores, steps, archive records.
   std::vector<std::vector<double>> observations;

@@ -1,5 +1,6 @@
 #pragma once
-// The generation loop (populate, evaluate, remove, keep the best) with N worker threads.
+// The generation loop (populate, evaluate, remove, keep the best) with N worker threads, and
+// optionally over several processes (TrainerSetup::distribution).
 // Deterministic: every (generation, root, iteration) evaluation has its own seed and random
 // stream derived by hashing, and results are combined in a fixed order, so the same run seed
 // gives the same agent at any thread count. A checkpoint after every generation lets a killed
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/tpg/evolution/archive.hpp"
+#include "core/tpg/evolution/job_distribution.hpp"
 #include "core/tpg/evolution/learning_environment.hpp"
 #include "core/tpg/evolution/params.hpp"
 #include "core/tpg/evolution/population.hpp"
@@ -31,6 +34,7 @@ struct GenerationReport {
   std::uint64_t env_steps = 0;  // environment steps this generation
   double seconds = 0;           // wall time of this generation
   int nb_roots = 0, nb_teams = 0, nb_programs = 0;  // roots: "gegelati-1.4" counts actions too
+  std::uint64_t exchanged_bytes = 0;  // results shared between processes (0 when alone)
 };
 
 struct TrainerSetup {
@@ -39,6 +43,8 @@ struct TrainerSetup {
   std::uint64_t run_seed = 0;
   int threads = 1;
   nlohmann::json environment_description;  // recorded in checkpoints and the agent's provenance
+  // Several processes (core/dist); null: this process runs every job. Never changes the run.
+  std::shared_ptr<JobDistribution> distribution;
 };
 
 // Seed of the forest seen in iteration `iteration` of `generation`: the top bit is set, so it
