@@ -202,6 +202,7 @@ int run_train(const TrainOptions& o) {
       if (session.size() > 1) {
         j["processes"] = session.size();
         j["exchanged_bytes"] = r.exchanged_bytes;
+        j["exchange_seconds"] = r.exchange_seconds;
       }
       std::cout << j.dump() << std::endl;
     }

@@ -148,7 +148,10 @@ void Trainer::validate(GenerationReport& report) {
     std::vector<std::string> shared(scores.size());
     for (std::size_t j = 0; j < scores.size(); ++j)
       if (runs_here(d, j)) shared[j] = encode_scores({scores[j]});
+    const auto exchange_start = std::chrono::steady_clock::now();
     d->share(shared);
+    report.exchange_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - exchange_start).count();
     for (std::size_t j = 0; j < scores.size(); ++j) {
       report.exchanged_bytes += shared[j].size();
       scores[j] = decode_scores(shared[j]).at(0);
@@ -233,7 +236,10 @@ void Trainer::evaluate(GenerationReport& report) {
     std::vector<std::string> shared(jobs.size());
     for (std::size_t j = 0; j < jobs.size(); ++j)
       if (runs_here(d, j)) shared[j] = encode_result(results[j]);
+    const auto exchange_start = std::chrono::steady_clock::now();
     d->share(shared);
+    report.exchange_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - exchange_start).count();
     for (std::size_t j = 0; j < jobs.size(); ++j) {
       report.exchanged_bytes += shared[j].size();
       if (!runs_here(d, j))

@@ -35,6 +35,7 @@ struct GenerationReport {
   double seconds = 0;           // wall time of this generation
   int nb_roots = 0, nb_teams = 0, nb_programs = 0;  // roots: "gegelati-1.4" counts actions too
   std::uint64_t exchanged_bytes = 0;  // results shared between processes (0 when alone)
+  double exchange_seconds = 0;        // wall time in those exchanges (waiting for others included)
 };
 
 struct TrainerSetup {
