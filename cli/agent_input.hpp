@@ -6,8 +6,8 @@
 
 namespace tpgx::cli {
 
-// .dot files are imported (study's instruction set, 16 registers, 5 constants, 72 beams) and their
-// actions labelled with the drone forest's labels; anything else is read as an agent JSON file.
+// train::load_forest_agent (core/train/agent_loading.hpp): a .dot file is imported and its actions
+// labelled with the forest's labels; anything else is read as an agent JSON file.
 // Throws tpgx::ConfigError naming the file and the problem.
 tpg::Agent load_agent_argument(const std::string& path);
 
