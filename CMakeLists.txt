@@ -43,6 +43,7 @@ set(TPGX_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared speci
 
 # Developers may leave out layers while they work on lower ones (e.g. -DTPGX_SKIP_LAYERS=render;webview).
 set(TPGX_SKIP_LAYERS "" CACHE STRING "Layers (folders) to leave out of the build")
+include(python/find_python.cmake)  # TPGX_PYTHON; before the libraries (they become PIC)
 add_subdirectory(core)
 foreach(layer explain render webview)
   if(NOT layer IN_LIST TPGX_SKIP_LAYERS)
@@ -50,6 +51,9 @@ foreach(layer explain render webview)
   endif()
 endforeach()
 add_subdirectory(cli)
+if(TPGX_PYTHON)
+  add_subdirectory(python)
+endif()
 if(TPGX_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

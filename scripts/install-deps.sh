@@ -9,6 +9,8 @@ packages=(
   nlohmann-json3-dev libcli11-dev libeigen3-dev libboost-graph-dev
   libgraphviz-dev graphviz libosmesa6-dev libpng-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3-dev python3-numpy pybind11-dev python3-pybind11 python3-pytest   # the Python module
+  python3-venv python3-pip python3-setuptools python3-wheel                 # its offline install
   chromium                                            # browser tests of the HTML report
 )
 # Node.js and npm drive the browser tests. Debian's nodejs and npm packages are used unless a

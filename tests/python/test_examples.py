@@ -1,0 +1,33 @@
+"""The examples in examples/python/ and the benchmark script run (small budgets; nothing timed)."""
+
+import os
+import subprocess
+import sys
+
+from conftest import SOURCE, STATIC50, cli_path
+
+
+def run(*args):
+    done = subprocess.run([sys.executable, *map(str, args)], capture_output=True, text=True,
+                          env=dict(os.environ), timeout=600)
+    assert done.returncode == 0, done.stdout + done.stderr
+    return done.stdout
+
+
+def test_cross_entropy_example():
+    out = run(SOURCE / "examples/python/cross_entropy.py", "--generations", 2, "--population", 8,
+              "--max-steps", 60)
+    assert "generation   1:" in out and "mean policy on forests 0..99: accuracy" in out
+
+
+def test_explain_decision_example():
+    out = run(SOURCE / "examples/python/explain_decision.py", "--seed", 0)
+    assert "seed 0: goal" in out and "read beams" in out and "trajectory image: (520, 400, 3)" in out
+    out = run(SOURCE / "examples/python/explain_decision.py", "--seed", 1, "--step", 4)
+    assert "step 4:" in out
+
+
+def test_benchmark_script_runs():
+    out = run(SOURCE / "python/benchmarks/env_steps.py", "--env", STATIC50, "--seconds", 0.05,
+              "--repeats", 1, "--n", 4, "--threads", 1, 2, "--cli", cli_path())
+    assert "VectorForestEnv n=4, threads=2, copy=False" in out and "x bench sim" in out
