@@ -73,8 +73,11 @@ trap 'rm -f "$log"' EXIT
 for f in "${checked[@]}"; do
   case "$f" in
     *.hpp|*.h)
+      extra=()  # python/'s headers include pybind11, hence Python.h
+      case "$f" in python/*) extra=(-isystem "$("${PYTHON:-/usr/bin/python3}" -c \
+        'import sysconfig; print(sysconfig.get_paths()["include"])')") ;; esac
       "$CLANG_TIDY" --quiet "$f" -- -x c++ -std=c++20 -I. $(pkg-config --cflags libcgraph 2>/dev/null) \
-        >"$log" 2>&1 || { cat "$log"; status=1; } ;;
+        "${extra[@]}" >"$log" 2>&1 || { cat "$log"; status=1; } ;;
     *)
       if b=$(db_for "$f"); then
         "$CLANG_TIDY" --quiet -p "$b" "$f" >"$log" 2>&1 || { cat "$log"; status=1; }

@@ -102,10 +102,15 @@ def test_threads_do_not_change_results():
 
 def test_copy_false_reuses_one_read_only_buffer():
     venv = tx.VectorForestEnv(STATIC50, 4, copy=False)
-    obs, _ = venv.reset()
-    assert not obs.flags.writeable
-    obs2, *_ = venv.step(np.full(4, 9))
-    assert np.shares_memory(obs, obs2)
+    obs, info = venv.reset()
+    assert not obs.flags.writeable and not info["x"].flags.writeable
+    obs2, rewards, terminated, _, info2 = venv.step(np.full(4, 9))
+    assert np.shares_memory(obs, obs2) and np.shares_memory(info["y"], info2["y"])
+    assert not rewards.flags.writeable and not terminated.flags.writeable
+    rewards_before = rewards.copy()
+    for _ in range(3):  # backward: the same buffer, new values
+        _, rewards2, *_ = venv.step(np.full(4, 29))
+    assert np.shares_memory(rewards, rewards2) and (rewards2 < 0).all() and (rewards_before > 0).all()
     copied = tx.VectorForestEnv(STATIC50, 4)
     a, _ = copied.reset()
     b, *_ = copied.step(np.full(4, 9))
