@@ -4,3 +4,5 @@ tpgx_add_test(test_training
   LABELS long)
 target_include_directories(test_training PRIVATE ${CMAKE_SOURCE_DIR})
 add_dependencies(test_training tpg-explain)
+tpgx_add_test(test_agent_loading SOURCES test_agent_loading.cpp LIBS tpgx_train)
+target_include_directories(test_agent_loading PRIVATE ${CMAKE_SOURCE_DIR})
