@@ -18,7 +18,7 @@ class ForestEnv(spaces.env_base()):
     reward: "ppo" (the study's per-step PPO reward) or "tpg" (0 until the last step, which gets
         the episode's TPG score: -25 collision, +100 goal, else y - goal_y).
     copy: True returns a new observation array per call; False returns a read-only view of the
-        environment's own buffer (no copy), overwritten by the next step or reset.
+        environment's own buffer (no new array), overwritten by the next step or reset.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
