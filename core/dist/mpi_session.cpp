@@ -82,7 +82,7 @@ bool launched_by_mpi() {
   return false;
 }
 
-MpiSession::MpiSession(bool join) {
+MpiSession::MpiSession([[maybe_unused]] bool join) {
 #if TPGX_HAVE_MPI
   if (!join || !launched_by_mpi()) return;
   int provided = 0;
