@@ -1,5 +1,7 @@
 #include "core/forest/config.hpp"
 
+#include <string>
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -52,6 +54,12 @@ ForestConfig forest_config_from_json(const nlohmann::json& json, const std::stri
   f.read("nb_directions", c.nb_directions, 1, 360);
   f.read("max_tree_speed", c.max_tree_speed, 0, kMaxLength);
   f.read("max_steps", c.max_steps, 1, 1'000'000'000);
+  std::string score = "study";
+  f.read("tpg_score", score);
+  if (score == "progress")
+    c.tpg_score = TpgScore::kProgress;
+  else if (score != "study")
+    f.fail("tpg_score", "expected \"study\" or \"progress\", got \"" + score + "\"");
   f.reject_unknown();
 
   // The UAV starts at the origin: it must start inside the area, below the goal line.
@@ -81,7 +89,7 @@ ForestConfig load_forest_config(const std::filesystem::path& path) {
 
 nlohmann::json forest_config_to_json(const ForestConfig& c) {
   auto interval = [](const Interval& i) { return nlohmann::json{{"min", i.min}, {"max", i.max}}; };
-  return nlohmann::json{
+  nlohmann::json j{
       {"version", c.version},
       {"sim_step", c.sim_step},
       {"x_lim", interval(c.x_lim)},
@@ -102,6 +110,9 @@ nlohmann::json forest_config_to_json(const ForestConfig& c) {
       {"max_tree_speed", c.max_tree_speed},
       {"max_steps", c.max_steps},
   };
+  // Written only when not the study's, so configs and provenance made before it read the same.
+  if (c.tpg_score == TpgScore::kProgress) j["tpg_score"] = "progress";
+  return j;
 }
 
 }  // namespace tpgx::forest

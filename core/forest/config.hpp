@@ -13,6 +13,14 @@ struct Interval {
   bool operator==(const Interval&) const = default;
 };
 
+// The TPG training score of an episode (ForestEnv::tpg_score). Evaluation never uses it: accuracy
+// and distance are the study's metrics whatever the score.
+enum class TpgScore {
+  kStudy,     // the study's: -25 on collision, +100 on goal, else y - y_goal
+  kProgress,  // +100 on goal, else y - y_goal, 5 less on collision: a crash near the goal
+              // scores above a hover at the start (docs/env-config-format.md)
+};
+
 struct ForestConfig {
   int version = 1;
   double sim_step = 0.1;                   // s
@@ -30,6 +38,7 @@ struct ForestConfig {
   int nb_actions = 40, nb_directions = 4;
   double max_tree_speed = 1;  // m/s, moving trees' speed bound (our own field)
   int max_steps = 1200;       // truncation (our own field)
+  TpgScore tpg_score = TpgScore::kStudy;  // training score of TPG episodes (our own field)
 
   double goal_y() const { return y_lim.max - 2; }
   bool is_dynamic() const { return y_static_limit < y_lim.max; }

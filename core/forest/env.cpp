@@ -97,13 +97,15 @@ Outcome ForestEnv::step(int action) {
 }
 
 double ForestEnv::tpg_score() const {
+  const double progress = uav_.y - config_.goal_y();
   switch (outcome_) {
     case Outcome::Collision:
-      return kCollisionReward;
+      return config_.tpg_score == TpgScore::kProgress ? progress - kProgressCollisionPenalty
+                                                      : kCollisionReward;
     case Outcome::Goal:
       return kGoalReward;
     default:
-      return uav_.y - config_.goal_y();
+      return progress;
   }
 }
 

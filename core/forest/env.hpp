@@ -20,6 +20,8 @@ const char* outcome_name(Outcome outcome);
 // Terminal rewards of the study (both agents).
 inline constexpr double kCollisionReward = -25;
 inline constexpr double kGoalReward = 100;
+// TpgScore::kProgress: what a collision costs, in metres of progress.
+inline constexpr double kProgressCollisionPenalty = 5;
 
 class ForestEnv {
  public:

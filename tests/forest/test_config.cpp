@@ -59,6 +59,23 @@ TEST(ForestConfig, RoundTripsExactly) {
   EXPECT_EQ(forest_config_from_json(json::parse(j.dump()), "x"), c);
 }
 
+TEST(ForestConfig, ProgressScoreRoundTripsAndOnlyItIsWritten) {
+  ForestConfig c;
+  EXPECT_FALSE(forest_config_to_json(c).contains("tpg_score"));  // older files read the same
+  c.tpg_score = TpgScore::kProgress;
+  const json j = forest_config_to_json(c);
+  EXPECT_EQ(j.at("tpg_score"), "progress");
+  EXPECT_EQ(forest_config_from_json(json::parse(j.dump()), "x"), c);
+  EXPECT_EQ(forest_config_from_json(json{{"tpg_score", "study"}}, "x").tpg_score, TpgScore::kStudy);
+  try {
+    forest_config_from_json(json{{"tpg_score", "distance"}}, "env.json");
+    FAIL() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("env.json"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("tpg_score"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ForestConfig, StaticLimitDefaultsToTheTopOfTheArea) {
   const ForestConfig c = forest_config_from_json(json::parse(R"({"y_lim": {"max": 30}})"), "x");
   EXPECT_EQ(c.y_lim, (Interval{-2, 30}));

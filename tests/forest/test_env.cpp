@@ -91,6 +91,37 @@ TEST(ForestEnv, CollisionBeatsGoal) {
   EXPECT_EQ(inside.last_ppo_reward(), 100);
 }
 
+// TpgScore::kProgress: a crash still counts the progress made, 5 m less; goal and truncation as
+// the study's.
+TEST(ForestEnv, ProgressScoreCountsHowFarACrashGot) {
+  ForestConfig c = forest_test::static50();
+  ForestEnv study(c);
+  c.tpg_score = TpgScore::kProgress;
+  ForestEnv progress(c);
+  int collisions = 0, goals = 0;
+  for (std::uint64_t seed = 0; seed < 50; ++seed) {
+    study.reset(seed);
+    progress.reset(seed);
+    while (!study.done()) {
+      ASSERT_EQ(study.step(kFwdFull), progress.step(kFwdFull));
+      ASSERT_EQ(study.y(), progress.y());
+    }
+    if (progress.outcome() == Outcome::Collision) {
+      ++collisions;
+      EXPECT_EQ(progress.tpg_score(), progress.y() - c.goal_y() - kProgressCollisionPenalty);
+      EXPECT_EQ(study.tpg_score(), kCollisionReward);
+    } else {
+      ++goals;
+      EXPECT_EQ(progress.tpg_score(), kGoalReward);
+      EXPECT_EQ(study.tpg_score(), kGoalReward);
+    }
+  }
+  EXPECT_GT(collisions, 30);
+  EXPECT_GT(goals, 0);
+  progress.reset(0);
+  EXPECT_EQ(progress.tpg_score(), -22);  // at the start: the study's progress score
+}
+
 TEST(ForestEnv, LeavingTheAreaSidewaysIsACollision) {
   ForestConfig c;
   c.n_trees = 0;

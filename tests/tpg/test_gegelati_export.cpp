@@ -200,6 +200,23 @@ TEST(GegelatiExport, GegelatiDecidesOnALossyFileAsWeDo) {
   expect_gegelati_agrees(kExportFixtures / "dynamic.lossy.dot", forest, 200);
 }
 
+// An agent trained here with "evolution": "gegelati-1.4" (the study's dynamic protocol, seed 1):
+// it exports exactly, GEGELATI decides on the file as we do, and so as the agent itself does.
+TEST(GegelatiExport, AnAgentTrainedInGegelatiModeRunsInGegelatiUnchanged) {
+  const ObservationTable forest =
+      read_observation_csv(kExportFixtures / "forest_observations.csv", 72);
+  const Agent trained = load_agent(kExportFixtures / "gegelati_mode_dynamic.json");
+  const auto dot = kExportFixtures / "gegelati_mode_dynamic.exported.dot";
+  const GegelatiExport e = export_gegelati_dot(trained);
+  EXPECT_EQ(e.changes.effective_constant_reads, 0);
+  EXPECT_EQ(e.text, read_file(dot));  // the exporter still writes this very file
+  std::vector<std::vector<double>> rows;
+  for (std::size_t i = 0; i < forest.rows(); ++i)
+    rows.emplace_back(forest.row(i), forest.row(i) + 72);
+  EXPECT_EQ(differing_decisions(trained, imported(e.text, trained), rows), 0);
+  expect_gegelati_agrees(dot, forest, 200);
+}
+
 TEST(GegelatiExport, GegelatiDecidesOnExportedGegelatiGraphsAsWeDo) {
   TPGX_REQUIRE_GEGELATI_FIXTURES();
   const auto dir = tpgx::testing::gegelati_fixture_dir();
