@@ -44,7 +44,7 @@ set(TPGX_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared speci
 # Developers may leave out layers while they work on lower ones (e.g. -DTPGX_SKIP_LAYERS=render;webview).
 set(TPGX_SKIP_LAYERS "" CACHE STRING "Layers (folders) to leave out of the build")
 add_subdirectory(core)
-foreach(layer explain render webview)
+foreach(layer explain render webview codegen)
   if(NOT layer IN_LIST TPGX_SKIP_LAYERS)
     add_subdirectory(${layer})
   endif()
