@@ -9,6 +9,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libeigen3-dev libboost-graph-dev
   libgraphviz-dev graphviz libosmesa6-dev libpng-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  gcc-arm-none-eabi libnewlib-arm-none-eabi          # codegen's Cortex-M4 build and sizes
   chromium                                            # browser tests of the HTML report
 )
 # Node.js and npm drive the browser tests. Debian's nodejs and npm packages are used unless a
