@@ -42,3 +42,47 @@ if(TARGET tpgx_ppo)
   target_link_libraries(bench_ppo PRIVATE tpgx_ppo benchmark::benchmark)
   target_compile_definitions(bench_ppo PRIVATE TPGX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
+
+# Generated C (codegen/) against the interpreter, single thread: decisions/s on GEGELATI's full
+# graph (every root, and its root teams) and on the bundled agents, plain and pruned with the
+# exact tier, and how often the --float variant decides differently. The built tpg-explain
+# writes the C at build time; it is compiled here with -O2 (-std=c99, warnings as errors).
+if(TARGET tpgx_codegen)
+  set(TPGX_BENCH_GEN ${CMAKE_CURRENT_BINARY_DIR}/codegen)
+  set(TPGX_BENCH_GEN_SOURCES "")
+  # tpgx_bench_codegen(PREFIX AGENT_FILE [codegen options...])
+  function(tpgx_bench_codegen prefix agent)
+    set(out ${TPGX_BENCH_GEN}/${prefix})
+    add_custom_command(
+      OUTPUT ${out}/${prefix}.c ${out}/${prefix}.h
+      COMMAND tpg-explain codegen ${agent} -o ${out} --name ${prefix} --all-roots --arm-gcc none
+              ${ARGN}
+      DEPENDS tpg-explain ${agent}
+      COMMENT "tpg-explain codegen: ${prefix}"
+      VERBATIM)
+    set(TPGX_BENCH_GEN_SOURCES ${TPGX_BENCH_GEN_SOURCES} ${out}/${prefix}.c PARENT_SCOPE)
+  endfunction()
+  set(agents ${CMAKE_SOURCE_DIR}/examples/agents)
+  foreach(name static50 static100 dynamic)
+    tpgx_bench_codegen(${name} ${agents}/${name}.json)
+    tpgx_bench_codegen(${name}_pruned ${agents}/${name}.json --prune exact)
+    tpgx_bench_codegen(${name}_float ${agents}/${name}.json --float)
+  endforeach()
+  set(full_dot ${TPGX_SHARED_DIR}/fixtures/gegelati/gegelati_full.dot)
+  set(have_full 0)
+  if(EXISTS ${full_dot})
+    set(have_full 1)
+    tpgx_bench_codegen(gegelati_full ${full_dot})
+    tpgx_bench_codegen(gegelati_full_pruned ${full_dot} --prune exact)
+    tpgx_bench_codegen(gegelati_full_float ${full_dot} --float)
+  endif()
+  set_source_files_properties(${TPGX_BENCH_GEN_SOURCES} PROPERTIES
+    GENERATED TRUE COMPILE_OPTIONS "-std=c99;-O2;-pedantic")
+  add_executable(bench_codegen bench_codegen.cpp ${TPGX_BENCH_GEN_SOURCES})
+  target_include_directories(bench_codegen PRIVATE ${TPGX_BENCH_GEN})
+  target_link_libraries(bench_codegen PRIVATE tpgx_codegen benchmark::benchmark m)
+  target_compile_definitions(bench_codegen PRIVATE
+    TPGX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    TPGX_DEFAULT_FIXTURES="${TPGX_SHARED_DIR}/fixtures/gegelati"
+    TPGX_BENCH_GEGELATI_FULL=${have_full})
+endif()

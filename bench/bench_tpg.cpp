@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "bench/libm_calls.hpp"
 #include "core/forest/config.hpp"
 #include "core/tpg/compiled_agent.hpp"
 #include "core/tpg/decision.hpp"
@@ -126,16 +127,9 @@ void BM_EffectiveLines96StudyMixLibmOnly(benchmark::State& state) {
       ++lines;
     }
   }
-  const auto each = [&inputs](tpg::Opcode op, auto f) {
-    for (double x : inputs[static_cast<std::size_t>(op)]) benchmark::DoNotOptimize(f(x));
-  };
   std::int64_t executed = 0;
   for (auto _ : state) {
-    each(tpg::Opcode::exp, [](double x) { return std::exp(x); });
-    each(tpg::Opcode::ln, [](double x) { return std::log(x); });
-    each(tpg::Opcode::cos, [](double x) { return std::cos(x); });
-    each(tpg::Opcode::sin, [](double x) { return std::sin(x); });
-    each(tpg::Opcode::tan, [](double x) { return std::tan(x); });
+    bench::call_libm_grouped(inputs);
     executed += lines;
   }
   std::size_t calls = 0;
