@@ -52,7 +52,7 @@ set(TPGX_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared speci
 set(TPGX_SKIP_LAYERS "" CACHE STRING "Layers (folders) to leave out of the build")
 include(python/find_python.cmake)  # TPGX_PYTHON; before the libraries (they become PIC)
 add_subdirectory(core)
-foreach(layer explain render webview)
+foreach(layer explain render webview codegen)
   if(NOT layer IN_LIST TPGX_SKIP_LAYERS)
     add_subdirectory(${layer})
   endif()

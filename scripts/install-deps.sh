@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-dev python3-numpy pybind11-dev python3-pybind11 python3-pytest   # the Python module
   python3-venv python3-pip python3-setuptools python3-wheel                 # its offline install
+  gcc-arm-none-eabi libnewlib-arm-none-eabi          # codegen's Cortex-M4 build and sizes
   chromium                                            # browser tests of the HTML report
   libopenmpi-dev openmpi-bin                          # training over several processes (core/dist)
 )
