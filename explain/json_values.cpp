@@ -86,7 +86,8 @@ std::int64_t JsonReader::integer(std::int64_t min, std::int64_t max) const {
   if (value_.is_number_unsigned()) {
     const auto u = value_.get<std::uint64_t>();
     if (u > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
-      fail("out of range");
+      fail("must be in [" + std::to_string(min) + ", " + std::to_string(max) + "], found " +
+           std::to_string(u));
     v = static_cast<std::int64_t>(u);
   } else if (value_.is_number_integer()) {
     v = value_.get<std::int64_t>();

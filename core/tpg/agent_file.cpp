@@ -70,9 +70,12 @@ struct Reader {
   }
   long long integer(const json& v, const std::string& path, long long lo, long long hi) const {
     if (!v.is_number_integer()) fail(path, "expected an integer, got " + v.dump());
-    const long long x = v.get<long long>();
-    if (x < lo || x > hi)
-      fail(path, "value " + std::to_string(x) + " outside [" + std::to_string(lo) + ", " +
+    // Compared as written: an unsigned value above INT64_MAX would read as a negative one.
+    const bool above =
+        v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi);
+    const long long x = above ? hi : v.get<long long>();
+    if (above || x < lo || x > hi)
+      fail(path, "value " + v.dump() + " outside [" + std::to_string(lo) + ", " +
                      std::to_string(hi) + "]");
     return x;
   }

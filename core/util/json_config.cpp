@@ -7,8 +7,18 @@
 namespace tpgx {
 
 nlohmann::json parse_json_text(const std::string& text, const std::string& origin) {
+  // Writing, hashing and comparing a document recurse once per level: bound the depth here,
+  // before anything else sees it (the parser itself is iterative).
+  const auto bound_depth = [&origin](int depth, nlohmann::json::parse_event_t event,
+                                     nlohmann::json&) {
+    if (depth >= kMaxJsonDepth && (event == nlohmann::json::parse_event_t::object_start ||
+                                   event == nlohmann::json::parse_event_t::array_start))
+      throw ConfigError(origin + ": nested deeper than " + std::to_string(kMaxJsonDepth) +
+                        " levels (no file of ours needs more)");
+    return true;
+  };
   try {
-    return nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/true,
+    return nlohmann::json::parse(text, bound_depth, /*allow_exceptions=*/true,
                                  /*ignore_comments=*/true);
   } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
     throw ConfigError(origin + ": not valid JSON: " + e.what());
@@ -61,6 +71,11 @@ void JsonFields::read(const char* key, int& out, int min, int max) {
   const nlohmann::json* v = find(key);
   if (!v) return;
   if (!v->is_number_integer()) fail(key, "expected an integer, got " + v->dump());
+  // An unsigned value above INT64_MAX would read as a negative one: report it as written.
+  if (v->is_number_unsigned() && v->get<std::uint64_t>() > static_cast<std::uint64_t>(max)) {
+    fail(key, "value " + std::to_string(v->get<std::uint64_t>()) + " is outside [" +
+                  std::to_string(min) + ", " + std::to_string(max) + "]");
+  }
   const long long x = v->get<long long>();
   if (x < min || x > max) {
     fail(key, "value " + std::to_string(x) + " is outside [" + std::to_string(min) + ", " +

@@ -16,9 +16,13 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The deepest nesting a loader accepts (JSON and CBOR): an agent needs 4 levels, a trace 5.
+inline constexpr int kMaxJsonDepth = 256;
+
 // Parses a JSON file (comments allowed, as in GEGELATI's params.json). Throws ConfigError.
 nlohmann::json load_json_file(const std::filesystem::path& path);
-// Parses JSON text; `origin` names it in errors. Throws ConfigError.
+// Parses JSON text; `origin` names it in errors. Throws ConfigError (also when nested deeper
+// than kMaxJsonDepth).
 nlohmann::json parse_json_text(const std::string& text, const std::string& origin);
 
 // Walks one JSON object, reading fields into a struct, then reports keys that were never read.
