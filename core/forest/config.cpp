@@ -16,6 +16,7 @@ namespace {
 constexpr double kMaxCoordinate = 1e6;
 constexpr double kMaxLength = 1e3;
 constexpr int kMaxCount = 1'000'000;
+constexpr double kMaxPlacementChecks = 1e9;
 
 // `allow_empty`: min == max is a valid degenerate range (e.g. every tree of one radius).
 void read_interval(JsonFields& parent, const char* key, Interval& out, double lo, double hi,
@@ -75,6 +76,17 @@ ForestConfig forest_config_from_json(const nlohmann::json& json, const std::stri
   if (c.nb_actions % c.nb_directions != 0) {
     f.fail("nb_actions",
            "must be a multiple of nb_directions (" + std::to_string(c.nb_directions) + ")");
+  }
+  // Placing a tree checks each try against every tree placed so far: bound the work per forest
+  // (the study's forests need about 10^5 checks; a forest is generated for every episode).
+  const double placement_checks =
+      static_cast<double>(c.n_trees) * c.n_trees * static_cast<double>(c.max_spawn_attempts);
+  if (placement_checks > kMaxPlacementChecks) {
+    f.fail("max_spawn_attempts",
+           "n_trees^2 * max_spawn_attempts = " +
+               std::to_string(static_cast<long long>(placement_checks)) +
+               " placement checks per forest, above the bound of 10^9 (a forest would take "
+               "minutes to hours): lower either");
   }
   // One reflection per step must bring a moving tree back inside (see move_trees).
   if (c.max_tree_speed * c.sim_step > c.x_lim.max - c.x_lim.min) {

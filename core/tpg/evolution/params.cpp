@@ -17,6 +17,33 @@ const char* evolution_mode_name(EvolutionMode mode) {
   return mode == EvolutionMode::kGegelati14 ? "gegelati-1.4" : "tpg-explain";
 }
 
+namespace {
+// Every child mutates at least one program, and a program is mutated again until something
+// changed: refuse the settings under which that can never happen (GEGELATI loops forever).
+void check_mutations_terminate(const TrainParams& p, const std::string& origin) {
+  if (p.tpg.pProgramMutation <= 0)
+    throw ConfigError(origin +
+                      ": field 'mutation.tpg.pProgramMutation': must be above 0 (every child "
+                      "mutates at least one program; with 0 none is ever drawn)");
+  const ProgramMutationParams& g = p.prog;
+  // A line can always be altered; constants only when there are some, and (GEGELATI's forced
+  // change of behaviour) only when some line reads them, which nothing guarantees. Adding needs
+  // room, deleting or swapping a second line: with both, every program size has one of them.
+  const bool forced =
+      p.evolution == EvolutionMode::kGegelati14 && p.tpg.forceProgramBehaviorChangeOnMutation;
+  const bool always_changes =
+      g.pMutate > 0 || (g.pConstantMutation > 0 && p.nbProgramConstant > 0 && !forced) ||
+      (g.maxProgramSize >= 2 && g.pAdd > 0 && (g.pDelete > 0 || g.pSwap > 0));
+  if (!always_changes)
+    throw ConfigError(
+        origin +
+        ": field 'mutation.prog': a program mutation could never change some programs (and "
+        "would be retried forever): set pMutate above 0, or maxProgramSize >= 2 with pAdd and "
+        "one of pDelete or pSwap above 0" +
+        (forced ? std::string() : ", or pConstantMutation above 0 with nbProgramConstant >= 1"));
+}
+}  // namespace
+
 TrainParams train_params_from_json(const nlohmann::json& doc, const std::string& origin) {
   TrainParams p;
   JsonFields top(doc, origin);
@@ -73,6 +100,7 @@ TrainParams train_params_from_json(const nlohmann::json& doc, const std::string&
   if (p.tpg.maxInitOutgoingEdges > p.tpg.maxOutgoingEdges)
     throw ConfigError(origin +
                       ": field 'mutation.tpg.maxInitOutgoingEdges': greater than maxOutgoingEdges");
+  check_mutations_terminate(p, origin);
   if (p.evolution == EvolutionMode::kGegelati14) {
     // GEGELATI's constants are int32 drawn in [minConstValue, maxConstValue] (it reads the two
     // keys with asInt).
