@@ -506,6 +506,15 @@ void read_floats(const nlohmann::json& j, const char* key, float* out, std::size
   }
 }
 
+// A counter of the run (updates, steps, episodes): a non-negative integer below 2^62.
+long read_count(const nlohmann::json& j, const char* key, const std::string& origin) {
+  const auto it = j.find(key);
+  if (it == j.end() || !it->is_number_unsigned() || it->get<std::uint64_t>() > (1ULL << 62))
+    throw ConfigError(origin + ": field '" + key + "': expected an integer in [0, 2^62], got " +
+                      (it == j.end() ? std::string("nothing") : it->dump()));
+  return static_cast<long>(it->get<std::uint64_t>());
+}
+
 }  // namespace
 
 void PpoTrainer::save_checkpoint(const std::filesystem::path& path) const {
@@ -558,10 +567,10 @@ void PpoTrainer::load_checkpoint(const std::filesystem::path& path) {
     read_floats(j, "policy_v", m.adam_policy.v.data(), m.adam_policy.v.size(), origin);
     read_floats(j, "value_m", m.adam_value.m.data(), m.adam_value.m.size(), origin);
     read_floats(j, "value_v", m.adam_value.v.data(), m.adam_value.v.size(), origin);
-    m.adam_policy.steps = m.adam_value.steps = j.at("adam_steps").get<long>();
-    m.model.updates = j.at("updates").get<long>();
-    m.model.steps_trained = j.at("steps").get<std::uint64_t>();
-    m.episodes_total = j.at("episodes").get<long>();
+    m.adam_policy.steps = m.adam_value.steps = read_count(j, "adam_steps", origin);
+    m.model.updates = read_count(j, "updates", origin);
+    m.model.steps_trained = static_cast<std::uint64_t>(read_count(j, "steps", origin));
+    m.episodes_total = read_count(j, "episodes", origin);
     const nlohmann::json& envs = j.at("envs");
     if (!envs.is_array() || envs.size() != m.env_states.size())
       throw ConfigError(origin + ": field 'envs': expected " + std::to_string(m.env_states.size()) +
@@ -571,7 +580,19 @@ void PpoTrainer::load_checkpoint(const std::filesystem::path& path) {
         const int e = g.first + k;
         EnvState& s = m.env_states[static_cast<std::size_t>(e)];
         s.episodes = envs[e].at("episodes").get<std::uint64_t>();
-        s.actions = envs[e].at("actions").get<std::vector<int>>();
+        // Checked before narrowing: 2^32 + 1 must not read as action 1.
+        const nlohmann::json& actions = envs[e].at("actions");
+        if (!actions.is_array())
+          throw ConfigError(origin + ": field 'envs[" + std::to_string(e) +
+                            "].actions': expected an array");
+        s.actions.clear();
+        for (const nlohmann::json& a : actions) {
+          if (!a.is_number_integer() || a.get<std::int64_t>() < 0 ||
+              a.get<std::int64_t>() >= m.nb_actions)
+            throw ConfigError(origin + ": field 'envs[" + std::to_string(e) +
+                              "].actions': " + a.dump() + " is not an action");
+          s.actions.push_back(a.get<int>());
+        }
         s.ret = 0;
         s.length = 0;
         // An episode is a pure function of (config, seed, actions): replay it.
@@ -590,9 +611,22 @@ void PpoTrainer::load_checkpoint(const std::filesystem::path& path) {
                             "].actions': does not replay");
       }
     m.recent.clear();
-    for (const auto& e : j.at("recent"))
-      m.recent.push_back({e.at(0).get<double>(), e.at(1).get<int>(),
-                          static_cast<forest::Outcome>(e.at(2).get<int>())});
+    const nlohmann::json& recent = j.at("recent");
+    if (!recent.is_array() || recent.size() > kRecentEpisodes)
+      throw ConfigError(origin + ": field 'recent': expected an array of at most " +
+                        std::to_string(kRecentEpisodes) + " episodes");
+    for (const auto& e : recent) {
+      // [return, length, outcome]: a finished episode ended in a collision, the goal or truncation.
+      if (!e.is_array() || e.size() != 3 || !e[0].is_number() ||
+          !std::isfinite(e[0].get<double>()) || !e[1].is_number_unsigned() ||
+          e[1].get<std::uint64_t>() > 1U << 30 || !e[2].is_number_unsigned() ||
+          e[2].get<std::uint64_t>() < static_cast<std::uint64_t>(forest::Outcome::Collision) ||
+          e[2].get<std::uint64_t>() > static_cast<std::uint64_t>(forest::Outcome::Truncated))
+        throw ConfigError(
+            origin + ": field 'recent': expected [return, length, outcome 1..3], got " + e.dump());
+      m.recent.push_back(
+          {e[0].get<double>(), e[1].get<int>(), static_cast<forest::Outcome>(e[2].get<int>())});
+    }
   } catch (const nlohmann::json::exception& e) {
     throw ConfigError(origin + ": malformed PPO checkpoint: " + e.what());
   }

@@ -7,6 +7,7 @@
 
 #include "core/tpg/compiled_agent.hpp"
 #include "core/tpg/interpreter.hpp"
+#include "core/util/json_config.hpp"
 
 namespace tpgx::tpg {
 
@@ -104,14 +105,52 @@ nlohmann::json Archive::to_json() const {
   return {{"capacity", capacity_}, {"observations", observations_}, {"records", records}};
 }
 
-Archive Archive::from_json(const nlohmann::json& j) {
-  Archive a(j.at("capacity").get<std::size_t>());
-  a.observations_ = j.at("observations").get<std::vector<std::vector<double>>>();
-  for (const auto& r : j.at("records")) {
+Archive Archive::from_json(const nlohmann::json& j, const std::string& origin, std::size_t capacity,
+                           int observation_size) {
+  const auto fail = [&origin](const std::string& field, const std::string& reason) {
+    throw ConfigError(origin + ": field 'archive." + field + "': " + reason);
+  };
+  const auto at = [&](const char* key) -> const nlohmann::json& {
+    if (!j.is_object() || !j.contains(key)) fail(key, "missing");
+    return j[key];
+  };
+  const nlohmann::json& saved_capacity = at("capacity");
+  if (!saved_capacity.is_number_unsigned() || saved_capacity.get<std::uint64_t>() != capacity)
+    fail("capacity",
+         "expected " + std::to_string(capacity) + " (archiveSize), got " + saved_capacity.dump());
+  Archive a(capacity);
+  const nlohmann::json& observations = at("observations");
+  if (!observations.is_array()) fail("observations", "expected an array");
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    const nlohmann::json& obs = observations[i];
+    const std::string field = "observations[" + std::to_string(i) + "]";
+    if (!obs.is_array() || obs.size() != static_cast<std::size_t>(observation_size))
+      fail(field,
+           "expected " + std::to_string(observation_size) + " numbers (the observation size)");
+    std::vector<double> values;
+    values.reserve(obs.size());
+    for (const nlohmann::json& x : obs) {
+      if (!x.is_number()) fail(field, "expected numbers, got " + x.dump());
+      values.push_back(x.get<double>());
+    }
+    a.observations_.push_back(std::move(values));
+  }
+  const nlohmann::json& records = at("records");
+  if (!records.is_array() || records.size() > capacity)
+    fail("records", "expected an array of at most " + std::to_string(capacity) + " records");
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const nlohmann::json& r = records[i];
+    const std::string field = "records[" + std::to_string(i) + "]";
+    if (!r.is_array() || r.size() != 3 || !r[0].is_number_unsigned() ||
+        !r[1].is_number_unsigned() || !r[2].is_number_unsigned())
+      fail(field, "expected [observation, program uid, bid bits], got " + r.dump());
+    if (r[0].get<std::uint64_t>() >= a.observations_.size())
+      fail(field, "observation " + r[0].dump() + " is not below the " +
+                      std::to_string(a.observations_.size()) + " archived observations");
     ArchiveRecord rec;
-    rec.observation = r.at(0).get<std::uint32_t>();
-    rec.program_uid = r.at(1).get<std::uint64_t>();
-    const std::uint64_t bits = r.at(2).get<std::uint64_t>();
+    rec.observation = r[0].get<std::uint32_t>();
+    rec.program_uid = r[1].get<std::uint64_t>();
+    const std::uint64_t bits = r[2].get<std::uint64_t>();
     std::memcpy(&rec.bid, &bits, sizeof bits);
     a.records_.push_back(rec);
   }

@@ -3,6 +3,7 @@
 // mutated program must bid differently (beyond a tolerance) from every archived program on the
 // archived observations. NaN and infinities count as behaviours too (GEGELATI let them pass).
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -40,7 +41,11 @@ class Archive {
   const std::vector<ArchiveRecord>& records() const { return records_; }
 
   nlohmann::json to_json() const;
-  static Archive from_json(const nlohmann::json& j);
+  // Checks every field against the run (capacity = archiveSize, observations of the
+  // environment's size, record indices in range); throws tpgx::ConfigError
+  // "ORIGIN: field 'archive.FIELD': reason".
+  static Archive from_json(const nlohmann::json& j, const std::string& origin, std::size_t capacity,
+                           int observation_size);
 
  private:
   std::size_t capacity_;

@@ -4,6 +4,7 @@
 // follows every removal.
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -51,7 +52,9 @@ struct Population {
   void append(const Population& other);
 
   nlohmann::json to_json() const;
-  static Population from_json(const nlohmann::json& j);
+  // Checks every field (parallel array sizes, unique uids below next_uid, finite scores); throws
+  // tpgx::ConfigError "ORIGIN: field 'population.FIELD': reason".
+  static Population from_json(const nlohmann::json& j, const std::string& origin);
 };
 
 // GEGELATI's initial graph: initNbRoots teams of 2..maxInitOutgoingEdges edges, each with a new

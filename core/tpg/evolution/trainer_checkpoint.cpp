@@ -1,5 +1,6 @@
 // Trainer's checkpoints: writing, resuming, curriculum and island starts, and opening one for
 // inspection (docs/training.md lists the fields).
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -19,9 +20,42 @@ namespace {
 nlohmann::json team_record_to_json(const TeamRecord& rec) {
   return {{"uid", rec.uid}, {"score_sum", rec.score_sum}, {"evaluations", rec.evaluations}};
 }
-TeamRecord team_record_from_json(const nlohmann::json& j) {
-  return {j.at("uid").get<std::uint64_t>(), j.at("score_sum").get<double>(),
-          j.at("evaluations").get<int>()};
+// The header's scalar fields, each checked: errors name the file and the field.
+struct HeaderReader {
+  const std::string& origin;
+  [[noreturn]] void fail(const std::string& field, const std::string& reason) const {
+    throw ConfigError(origin + ": field '" + field + "': " + reason);
+  }
+  const nlohmann::json& at(const nlohmann::json& o, const char* key,
+                           const std::string& field) const {
+    if (!o.is_object() || !o.contains(key)) fail(field, "missing");
+    return o[key];
+  }
+  int integer(const nlohmann::json& v, const std::string& field, int min, int max) const {
+    if (!v.is_number_integer() || (v.is_number_unsigned() && v.get<std::uint64_t>() > 1U << 31) ||
+        v.get<std::int64_t>() < min || v.get<std::int64_t>() > max)
+      fail(field, "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) +
+                      "], got " + v.dump());
+    return v.get<int>();
+  }
+  std::uint64_t uid(const nlohmann::json& v, const std::string& field) const {
+    if (!v.is_number_unsigned()) fail(field, "expected a non-negative integer, got " + v.dump());
+    return v.get<std::uint64_t>();
+  }
+  // Scores are finite, or -1e300 before anything was scored; never NaN.
+  double score(const nlohmann::json& v, const std::string& field) const {
+    if (!v.is_number() || std::isnan(v.get<double>()))
+      fail(field, "expected a number, got " + v.dump());
+    return v.get<double>();
+  }
+};
+
+TeamRecord team_record_from_json(const HeaderReader& in, const nlohmann::json& j,
+                                 const std::string& field) {
+  const double sum = in.score(in.at(j, "score_sum", field + ".score_sum"), field + ".score_sum");
+  return {in.uid(in.at(j, "uid", field + ".uid"), field + ".uid"), sum,
+          in.integer(in.at(j, "evaluations", field + ".evaluations"), field + ".evaluations", 0,
+                     1 << 30)};
 }
 }  // namespace
 
@@ -82,7 +116,7 @@ CheckpointContents read_checkpoint_contents(const std::filesystem::path& path) {
   const std::string origin = path.string();
   nlohmann::json j = read_checkpoint(origin);
   try {
-    CheckpointContents c{Population::from_json(j.at("population")), std::move(j)};
+    CheckpointContents c{Population::from_json(j.at("population"), origin), std::move(j)};
     c.header.erase("population");
     c.header.erase("archive");
     return c;
@@ -102,25 +136,41 @@ void Trainer::load_checkpoint(const std::filesystem::path& path) {
     if (j.at("environment") != setup_.environment_description)
       throw ConfigError(
           origin + ": field 'environment': the checkpoint was written for another environment");
-    population_ = Population::from_json(j.at("population"));
-    archive_ = Archive::from_json(j.at("archive"));
-    generation_ = j.at("generation").get<int>();
-    best_uid_ = j.at("best_uid").get<std::uint64_t>();
-    best_score_ = j.at("best_score").get<double>();
-    best_generation_ = j.at("best_generation").get<int>();
+    const HeaderReader in{origin};
+    population_ = Population::from_json(in.at(j, "population", "population"), origin);
+    archive_ = Archive::from_json(in.at(j, "archive", "archive"), origin,
+                                  static_cast<std::size_t>(setup_.params.archiveSize),
+                                  population_.graph.observation_size);
+    constexpr int kMaxGeneration = 1 << 30;
+    generation_ = in.integer(in.at(j, "generation", "generation"), "generation", 0, kMaxGeneration);
+    best_uid_ = in.uid(in.at(j, "best_uid", "best_uid"), "best_uid");
+    best_score_ = in.score(in.at(j, "best_score", "best_score"), "best_score");
+    best_generation_ = in.integer(in.at(j, "best_generation", "best_generation"), "best_generation",
+                                  -1, generation_);
     initial_population_ =
         j.contains("initial_population") ? j["initial_population"] : nlohmann::json();
     if (setup_.params.doValidation) {
-      const nlohmann::json& v = j.at("validation");
+      const nlohmann::json& v = in.at(j, "validation", "validation");
       validation_scores_.clear();
-      for (const auto& entry : v.at("scores"))
-        validation_scores_[entry.at(0).get<std::uint64_t>()] = entry.at(1).get<double>();
-      validated_best_score_ = v.at("best_score").get<double>();
-      validated_best_generation_ = v.at("best_generation").get<int>();
-      validated_best_record_ = team_record_from_json(v.at("best_record"));
+      const nlohmann::json& scores = in.at(v, "scores", "validation.scores");
+      if (!scores.is_array()) in.fail("validation.scores", "expected an array");
+      for (const auto& entry : scores) {
+        if (!entry.is_array() || entry.size() != 2)
+          in.fail("validation.scores", "expected [uid, score] pairs, got " + entry.dump());
+        validation_scores_[in.uid(entry[0], "validation.scores")] =
+            in.score(entry[1], "validation.scores");
+      }
+      validated_best_score_ =
+          in.score(in.at(v, "best_score", "validation.best_score"), "validation.best_score");
+      validated_best_generation_ =
+          in.integer(in.at(v, "best_generation", "validation.best_generation"),
+                     "validation.best_generation", -1, generation_);
+      validated_best_record_ = team_record_from_json(
+          in, in.at(v, "best_record", "validation.best_record"), "validation.best_record");
       validated_best_.reset();
-      if (!v.at("best_policy").is_null())
-        validated_best_ = agent_from_json(v["best_policy"], origin + ": validation.best_policy");
+      const nlohmann::json& policy = in.at(v, "best_policy", "validation.best_policy");
+      if (!policy.is_null())
+        validated_best_ = agent_from_json(policy, origin + ": field 'validation.best_policy'");
     }
   } catch (const nlohmann::json::exception& e) {
     throw ConfigError(origin + ": damaged checkpoint: " + e.what());
@@ -142,7 +192,7 @@ void Trainer::start_from_populations(const std::vector<std::filesystem::path>& c
     const nlohmann::json j = read_checkpoint(origin);
     try {
       check_same_params(j, setup_.params, origin, /*ignore_validation=*/true);
-      Population pop = Population::from_json(j.at("population"));
+      Population pop = Population::from_json(j.at("population"), origin);
       if (pop.graph.observation_size != population_.graph.observation_size ||
           pop.graph.actions.size() != population_.graph.actions.size())
         throw ConfigError(origin +
