@@ -120,6 +120,12 @@ void read_step(const JsonReader& r, EpisodeTrace& t) {
   s.y = r["y"].number();
   s.vx = r["vx"].number();
   s.vy = r["vy"].number();
+  // Before every decision the UAV is inside the area (leaving it ends the episode).
+  const forest::ForestConfig& c = t.config;
+  if (!(s.x >= c.x_lim.min && s.x <= c.x_lim.max))
+    r["x"].fail("the UAV is outside env.x_lim before a decision");
+  if (!(s.y >= c.y_lim.min && s.y <= c.y_lim.max))
+    r["y"].fail("the UAV is outside env.y_lim before a decision");
   read_doubles(r["observation"], t.observation_size, t.observations);
   read_doubles(r["distances"], t.observation_size, t.distances);
 
@@ -132,6 +138,9 @@ void read_step(const JsonReader& r, EpisodeTrace& t) {
     visit.allow_only(kVisitKeys);
     TeamVisit tv;
     tv.team = u32(visit["team"]);
+    if (v == 0 && t.root_vertex.is_team() && tv.team != t.root_vertex.index)
+      visit["team"].fail("a decision starts at root_vertex (team " +
+                         std::to_string(t.root_vertex.index) + ")");
     const JsonReader edges = visit["edges"];
     tv.first_bid = static_cast<std::uint32_t>(t.bids.size());
     tv.bid_count = static_cast<std::uint32_t>(edges.array_size());
@@ -227,6 +236,10 @@ EpisodeTrace trace_from_json(const nlohmann::json& doc, const std::string& origi
   r.allow_only(kKeys);
   EpisodeTrace t;
   t.agent_hash = r["agent_hash"].string();
+  if (!t.agent_hash.empty() &&
+      (t.agent_hash.size() != 64 ||
+       t.agent_hash.find_first_not_of("0123456789abcdef") != std::string::npos))
+    r["agent_hash"].fail("expected 64 lowercase hex digits (an agent's SHA-256)");
   t.config = forest::forest_config_from_json(r["env"].json(), origin + " (field 'env')");
   t.seed = r["seed"].uint64();
   t.root = u32(r["root"]);
