@@ -3,9 +3,12 @@
 // fuzz/regressions/ in the normal build (tests/robustness/test_fuzz_regressions.cpp).
 // A loader may reject its input only with tpgx::ConfigError. Anything else — another exception,
 // a broken round trip (std::logic_error here), a crash, a hang, a sanitizer report — is a bug.
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include <cstddef>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -15,7 +18,9 @@
 #include "core/tpg/compiled_agent.hpp"
 #include "core/tpg/decision.hpp"
 #include "core/tpg/evolution/params.hpp"
+#include "core/tpg/evolution/trainer.hpp"
 #include "core/tpg/gegelati_dot.hpp"
+#include "core/train/forest_task.hpp"
 #include "core/util/csv.hpp"
 #include "core/util/json_config.hpp"
 #include "core/util/run_statistics.hpp"
@@ -26,6 +31,7 @@
 #if TPGX_FUZZ_HAVE_PPO
 #include "core/ppo/config.hpp"
 #include "core/ppo/model.hpp"
+#include "core/ppo/trainer.hpp"
 #endif
 
 namespace tpgx::fuzz {
@@ -115,6 +121,52 @@ inline void run_run_table(const std::string& text) {
   } catch (const ConfigError&) {}
 }
 
+// Checkpoints are read from a path: each input goes to this process's own scratch file.
+inline std::filesystem::path scratch_file(const char* name) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("tpgx_fuzz_" + std::to_string(::getpid()) + "_" + name);
+  return path;
+}
+inline void write_bytes(const std::filesystem::path& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+// The run the TPG checkpoint seeds were written by (fuzz/corpus/tpg_checkpoint/): a checkpoint
+// of another run is refused before its population is read, so the fuzzer mutates one of this.
+inline tpg::TrainerSetup checkpoint_fuzz_setup() {
+  tpg::TrainerSetup s;
+  s.params.tpg.nbRoots = 8;
+  s.params.nbIterationsPerPolicyEvaluation = 1;
+  s.params.maxNbActionsPerEval = 20;
+  s.params.archiveSize = 20;
+  s.params.archivingProbability = 0.5;
+  const forest::ForestConfig env{};
+  s.make_environment = train::forest_environment_factory(env);
+  s.run_seed = 1;
+  s.threads = 1;
+  s.environment_description = forest::forest_config_to_json(env);
+  return s;
+}
+
+// TPG checkpoints (docs/training.md), as --resume and select read them: an accepted checkpoint
+// runs one more generation (every archive index and population array is used). Returns whether
+// the input was accepted.
+inline bool run_tpg_checkpoint(const std::string& bytes) {
+  const std::filesystem::path file = scratch_file("tpg.cbor");
+  write_bytes(file, bytes);
+  bool accepted = false;
+  try {
+    (void)tpg::read_checkpoint_contents(file);
+    tpg::Trainer trainer(checkpoint_fuzz_setup());
+    trainer.load_checkpoint(file);
+    trainer.run_generation();
+    accepted = true;
+  } catch (const ConfigError&) {}
+  std::filesystem::remove(file);
+  return accepted;
+}
+
 #if TPGX_FUZZ_HAVE_EXPLAIN
 // Trace files (docs/trace-format.md): an accepted trace writes back to text that reads to the
 // same trace.
@@ -156,6 +208,36 @@ inline void run_ppo_config(const std::string& text) {
     check(ppo::ppo_config_to_json(ppo::ppo_config_from_json(written, "again.json")) == written,
           "PPO config round trip");
   } catch (const ConfigError&) {}
+}
+
+// The run the PPO checkpoint seeds were written by (fuzz/corpus/ppo_checkpoint/): a tiny network
+// on the default forest.
+inline ppo::TrainerSetup ppo_checkpoint_fuzz_setup() {
+  ppo::PpoConfig c;
+  c.n_steps = 16;
+  c.n_envs = 2;
+  c.batch_size = 16;
+  c.n_epochs = 1;
+  c.pi_layers = {4};
+  c.vf_layers = {3};
+  c.eval_every = 0;
+  return {c, forest::ForestConfig{}, 1, 1};
+}
+
+// PPO checkpoints (docs/ppo.md): an accepted checkpoint trains one more update. Returns whether
+// the input was accepted.
+inline bool run_ppo_checkpoint(const std::string& bytes) {
+  const std::filesystem::path file = scratch_file("ppo.cbor");
+  write_bytes(file, bytes);
+  bool accepted = false;
+  try {
+    ppo::PpoTrainer trainer(ppo_checkpoint_fuzz_setup());
+    trainer.load_checkpoint(file);
+    trainer.run_update();
+    accepted = true;
+  } catch (const ConfigError&) {}
+  std::filesystem::remove(file);
+  return accepted;
 }
 #endif
 

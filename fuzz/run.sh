@@ -22,6 +22,8 @@ seeds_for() {
     run_table) echo "" ;;
     ppo_model) echo "examples/agents/ppo_static50.json" ;;
     ppo_config) echo "examples/ppo" ;;
+    tpg_checkpoint) echo "" ;;  # fuzz/corpus/tpg_checkpoint/ (written by checkpoint_fuzz_setup's run)
+    ppo_checkpoint) echo "" ;;
   esac
 }
 

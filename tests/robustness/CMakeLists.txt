@@ -4,7 +4,7 @@ add_executable(kill_writer kill_writer.cpp)
 target_link_libraries(kill_writer PRIVATE tpgx_util)
 target_include_directories(kill_writer PRIVATE ${CMAKE_SOURCE_DIR})
 
-set(TPGX_ROBUSTNESS_LIBS tpgx_tpg tpgx_forest tpgx_util)
+set(TPGX_ROBUSTNESS_LIBS tpgx_train tpgx_tpg tpgx_forest tpgx_util)
 if(TARGET tpgx_explain)
   list(APPEND TPGX_ROBUSTNESS_LIBS tpgx_explain)
 endif()
@@ -27,3 +27,12 @@ tpgx_add_test(test_robustness_train
   LABELS long)
 target_include_directories(test_robustness_train PRIVATE ${CMAKE_SOURCE_DIR})
 add_dependencies(test_robustness_train tpg-explain)
+
+# Hostile inputs at every loader (params, env configs, agents, .dot, traces, both checkpoint
+# formats): each refused with a ConfigError naming file and field.
+if(TARGET tpgx_explain AND TARGET tpgx_ppo)
+  tpgx_add_test(test_bad_inputs
+    SOURCES test_bad_inputs.cpp
+    LIBS tpgx_train tpgx_explain tpgx_ppo)
+  target_include_directories(test_bad_inputs PRIVATE ${CMAKE_SOURCE_DIR})
+endif()

@@ -4,6 +4,7 @@
 // tpgx::ConfigError.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -31,7 +32,9 @@ const std::map<std::string, std::function<void(const std::string&)>>& targets() 
 #if TPGX_FUZZ_HAVE_PPO
     {"ppo_model", fuzz::run_ppo_model},
     {"ppo_config", fuzz::run_ppo_config},
+    {"ppo_checkpoint", [](const std::string& bytes) { (void)fuzz::run_ppo_checkpoint(bytes); }},
 #endif
+    {"tpg_checkpoint", [](const std::string& bytes) { (void)fuzz::run_tpg_checkpoint(bytes); }},
   };
   return all;
 }
@@ -68,6 +71,49 @@ TEST(FuzzRegressions, EverySeedIsHandled) {
   const int n = replay(fs::path(TPGX_SOURCE_DIR) / "fuzz" / "corpus");
   EXPECT_GT(n, 0);
 }
+
+// A checkpoint of another run is refused at its header: a seed that no longer matches the
+// fuzz setup would leave the fuzzer nothing to explore, so every checkpoint seed must load.
+// TPGX_WRITE_FUZZ_SEEDS=1 rewrites them from checkpoint_fuzz_setup's runs (after a format
+// change).
+void expect_checkpoint_seeds(const char* target, const std::function<bool(const std::string&)>& run,
+                             const std::function<void(const fs::path&)>& write) {
+  const fs::path dir = fs::path(TPGX_SOURCE_DIR) / "fuzz" / "corpus" / target;
+  if (std::getenv("TPGX_WRITE_FUZZ_SEEDS")) {
+    fs::create_directories(dir);
+    write(dir / "seed.cbor");
+  }
+  int n = 0;
+  if (!fs::is_directory(dir)) {
+    ADD_FAILURE() << dir << " is missing: nothing was replayed";
+    return;
+  }
+  for (const auto& input : fs::directory_iterator(dir)) {
+    SCOPED_TRACE(input.path().string());
+    EXPECT_TRUE(run(read_file(input.path()))) << "the seed is refused";
+    ++n;
+  }
+  EXPECT_GT(n, 0) << dir << " holds no seed: nothing was replayed";
+}
+
+TEST(FuzzRegressions, TpgCheckpointSeedsLoad) {
+  expect_checkpoint_seeds("tpg_checkpoint", fuzz::run_tpg_checkpoint, [](const fs::path& path) {
+    tpg::Trainer t(fuzz::checkpoint_fuzz_setup());
+    t.run_generation();
+    t.run_generation();
+    t.save_checkpoint(path);
+  });
+}
+
+#if TPGX_FUZZ_HAVE_PPO
+TEST(FuzzRegressions, PpoCheckpointSeedsLoad) {
+  expect_checkpoint_seeds("ppo_checkpoint", fuzz::run_ppo_checkpoint, [](const fs::path& path) {
+    ppo::PpoTrainer t(fuzz::ppo_checkpoint_fuzz_setup());
+    t.run_update();
+    t.save_checkpoint(path);
+  });
+}
+#endif
 
 }  // namespace
 }  // namespace tpgx
