@@ -6,6 +6,7 @@
 
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
+#include "cli/output_path.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/compiled_agent.hpp"
 #include "core/tpg/decision.hpp"
@@ -40,6 +41,7 @@ std::vector<std::size_t> chosen_roots(const tpg::Agent& agent, const AgentOption
 }
 
 int run_import(const AgentOptions& o) {
+  refuse_output_over_input(o.output, {o.agent});
   const tpg::Agent agent = load_agent_argument(o.agent);
   tpg::save_agent(agent, o.output);
   std::cerr << "imported " << o.agent << ": " << agent.teams.size() << " teams, "
@@ -61,6 +63,7 @@ tpg::VertexRef exported_root(const tpg::Agent& agent, const tpg::Agent& exported
 }
 
 int run_export(const AgentOptions& o) {
+  refuse_output_over_input(o.output, {o.agent});
   if (o.format != "gegelati-dot")
     throw tpgx::ConfigError("--format: only gegelati-dot is supported");
   const tpg::Agent agent = load_agent_argument(o.agent);

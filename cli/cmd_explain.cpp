@@ -8,6 +8,7 @@
 
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
+#include "cli/output_path.hpp"
 #include "core/forest/config.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/util/atomic_file.hpp"
@@ -84,6 +85,7 @@ int run_verify(const TraceArgs& a) {
 }
 
 int run_trace(const TraceArgs& a) {
+  refuse_output_over_input(a.output, {a.agent, a.env, a.verify});
   if (!a.verify.empty()) return run_verify(a);
   if (a.agent.empty() || a.env.empty() || a.output.empty())
     throw ConfigError(
@@ -170,6 +172,7 @@ std::string stats_text(const tpg::Agent& agent, const UsageStats& s) {
 }
 
 int run_stats(const StatsArgs& a) {
+  refuse_output_over_input(a.output, {a.agent, a.env});
   const tpg::Agent agent = load_agent_argument(a.agent);
   const forest::ForestConfig config = forest::load_forest_config(a.env);
   const UsageStats stats =
@@ -268,6 +271,7 @@ std::string why_text(const tpg::Agent* agent, const EpisodeTrace& t, const StepE
 }
 
 int run_why(const WhyArgs& a) {
+  refuse_output_over_input(a.output, {a.trace, a.agent_positional, a.agent_option});
   const EpisodeTrace trace = load_trace(a.trace);
   if (!a.agent_positional.empty() && !a.agent_option.empty() &&
       a.agent_positional != a.agent_option)

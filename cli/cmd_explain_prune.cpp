@@ -3,6 +3,7 @@
 
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
+#include "cli/output_path.hpp"
 #include "core/forest/config.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/util/json_config.hpp"
@@ -18,6 +19,7 @@ struct PruneOptions {
 };
 
 int run_prune(const PruneOptions& o) {
+  refuse_output_over_input(o.output, {o.agent, o.env});
   const tpg::Agent agent = load_agent_argument(o.agent);
   explain::PruneResult result;
   if (o.tier == "exact") {

@@ -9,6 +9,7 @@
 
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
+#include "cli/output_path.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/util/json_config.hpp"
 #include "explain/stats.hpp"
@@ -137,6 +138,7 @@ auto as_bad_input(const std::string& origin, F&& f) {
 }
 
 int run_dot(const DotOptions& o) {
+  refuse_output_over_input(o.output, {o.agent, o.trace, o.stats});
   const tpg::Agent agent = load_agent_argument(o.agent);
   render::GraphPictureOptions options;
   options.subgraph =
@@ -158,6 +160,7 @@ int run_dot(const DotOptions& o) {
 }
 
 int run_render(const RenderOptions& o) {
+  refuse_output_over_input(o.output, {o.trace});
   if (o.output.empty() && o.frames.empty())
     throw ConfigError("render: give -o OUT.png, --frames DIR, or both");
   const render::TrajectoryInput input =

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/output_path.hpp"
 #include "core/train/learning_curve.hpp"
 #include "core/util/atomic_file.hpp"
 #include "core/util/json_config.hpp"
@@ -30,6 +31,7 @@ int run_plot_curves(const PlotCurvesOptions& o) {
     const std::string& arg = o.series[i];
     const std::size_t eq = arg.find('=');
     const std::string path = eq == std::string::npos ? arg : arg.substr(eq + 1);
+    refuse_output_over_input(o.output, {path});
     const train::LearningCurve curve = train::read_learning_curve(path);
     render::ChartSeries s;
     s.label =

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli/command.hpp"
+#include "cli/output_path.hpp"
 #include "core/forest/config.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/evolution/trainer.hpp"
@@ -35,6 +36,7 @@ nlohmann::json candidate_json(const train::RootCandidate& c) {
 }
 
 int run_select(const SelectOptions& o) {
+  refuse_output_over_input(o.output, {o.checkpoint, o.env});
   const forest::ForestConfig env = forest::load_forest_config(o.env);
   const SeedRange seeds = parse_seed_range(o.seeds, "--seeds");
   const tpg::CheckpointContents ck = tpg::read_checkpoint_contents(o.checkpoint);

@@ -50,6 +50,8 @@ void register_report_commands(CLI::App& app, Registry& registry) {
   report->add_option("--root", a->options.root, "Root index (default 0)");
   report->add_option("-o,--output", a->output, "Report directory to write (replaced atomically)")
       ->required();
+  report->add_flag("--force", a->options.replace_foreign,
+                   "Replace -o even when it holds files that no report writes");
   report->add_option("--stats-seeds", a->stats_seeds,
                      "Seeds A..B of the usage statistics (default: --seed)");
   report->add_option("--fragile", a->options.fragile_count,

@@ -5,6 +5,7 @@
 
 #include "core/tpg/agent_file.hpp"
 #include "core/util/atomic_file.hpp"
+#include "core/util/json_config.hpp"
 #include "explain/attribution.hpp"
 #include "explain/trace.hpp"
 #include "render/graph_dot.hpp"
@@ -109,8 +110,27 @@ ReportFiles build_report(const tpg::Agent& agent, const forest::ForestConfig& co
   return out;
 }
 
+namespace {
+// Replacing `dir` deletes what it holds: only a previous report (its files, nothing else) or an
+// empty directory may go without --force.
+void check_replaceable(const std::filesystem::path& dir) {
+  const std::set<std::string> ours = {"index.html", "report.js", "report.css", kGraphFile,
+                                      kImageFile};
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return;  // absent (or a file: refused on write)
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (!ours.count(name) || !entry.is_regular_file(ec))
+      throw ConfigError(dir.string() + ": -o: the directory holds " + name +
+                        ", which no report writes: refusing to replace it (choose another "
+                        "directory, or --force)");
+  }
+}
+}  // namespace
+
 ReportFiles write_report(const tpg::Agent& agent, const forest::ForestConfig& config,
                          const ReportOptions& options, const std::filesystem::path& dir) {
+  if (!options.replace_foreign) check_replaceable(dir);
   ReportFiles report = build_report(agent, config, options);
   write_directory_atomic(dir, [&](const std::filesystem::path& tmp) {
     for (const auto& [name, content] : report.files) write_file_atomic(tmp / name, content);

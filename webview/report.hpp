@@ -26,6 +26,9 @@ struct ReportOptions {
   // this many evenly spaced ones (the page says so for the others).
   std::size_t explained_steps_cap = 1200;
   std::string agent_origin;  // the agent's file, shown in the summary
+  // write_report replaces a directory holding anything but a previous report's files only when
+  // set (--force): it never deletes what it did not write unless asked.
+  bool replace_foreign = false;
 };
 
 // The report's files, in writing order (name relative to the directory, content).
@@ -42,7 +45,8 @@ ReportFiles build_report(const tpg::Agent& agent, const forest::ForestConfig& co
                          const ReportOptions& options);
 
 // build_report written to `dir` through write_directory_atomic (a reader never sees half a
-// report). Returns the files written.
+// report). Returns the files written. Throws tpgx::ConfigError, before any work, when `dir`
+// holds other files than a report's (unless options.replace_foreign).
 ReportFiles write_report(const tpg::Agent& agent, const forest::ForestConfig& config,
                          const ReportOptions& options, const std::filesystem::path& dir);
 

@@ -15,6 +15,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/util/json_config.hpp"
+
 namespace tpgx {
 namespace fs = std::filesystem;
 
@@ -60,8 +62,20 @@ void remove_stale_temporaries(const fs::path& dir) {
 }
 }  // namespace
 
+// A missing folder or a directory in place of the file is the caller's mistake (bad input, exit
+// status 2), not a failure of the machine: say so before anything is created.
+void check_file_target(const fs::path& path, const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw ConfigError(path.string() + ": cannot write: folder " + dir.string() +
+                      (fs::exists(dir, ec) ? " is not a directory" : " does not exist"));
+  if (fs::is_directory(path, ec))
+    throw ConfigError(path.string() + ": cannot write: it is a directory, not a file");
+}
+
 void write_file_atomic(const fs::path& path, std::string_view content) {
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  check_file_target(path, dir);
   remove_stale_temporaries(dir);
   const fs::path tmp = dir / (path.filename().string() + unique_suffix());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
@@ -107,6 +121,12 @@ void write_directory_atomic(const fs::path& dir, const std::function<void(const 
   std::string name = dir.filename().string();
   if (name.empty()) name = dir.parent_path().filename().string();
   const fs::path target = parent / name;
+  std::error_code ec_check;
+  if (!fs::is_directory(parent, ec_check))
+    throw ConfigError(dir.string() + ": cannot write: folder " + parent.string() +
+                      (fs::exists(parent, ec_check) ? " is not a directory" : " does not exist"));
+  if (fs::exists(target, ec_check) && !fs::is_directory(target, ec_check))
+    throw ConfigError(dir.string() + ": cannot write: it is a file, not a directory");
   remove_stale_temporaries(parent);
   const fs::path tmp = parent / (name + unique_suffix());
   fs::create_directories(tmp);

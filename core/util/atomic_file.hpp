@@ -9,14 +9,16 @@
 
 namespace tpgx {
 
-// Writes `content` to `path` atomically. Throws std::runtime_error naming the path on failure.
+// Writes `content` to `path` atomically. Throws tpgx::ConfigError when the folder is missing or
+// `path` is a directory (bad input), std::runtime_error naming the path on other failures.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
 // Reads a whole file. Throws std::runtime_error naming the path when it cannot be read.
 std::string read_file(const std::filesystem::path& path);
 
 // Writes a whole directory atomically: `fill` populates a fresh temporary sibling directory,
-// which then replaces `dir` (the previous content, if any, is removed after the swap).
+// which then replaces `dir` (the previous content, if any, is removed after the swap). Throws
+// tpgx::ConfigError when the parent folder is missing or `dir` is a file.
 void write_directory_atomic(const std::filesystem::path& dir,
                             const std::function<void(const std::filesystem::path&)>& fill);
 
