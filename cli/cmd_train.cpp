@@ -16,6 +16,7 @@
 
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
+#include "cli/output_path.hpp"
 #include "cli/ppo_commands.hpp"
 #include "cli/process_context.hpp"
 #include "core/forest/config.hpp"
@@ -35,7 +36,14 @@ std::ostream g_silent(nullptr);  // what processes other than rank 0 print to
 // Learning curves evaluate on the study's forests (never used for a choice).
 constexpr std::uint64_t kCurveLastSeed = 99;
 constexpr const char* kCurveSeeds = "0..99";
-extern "C" void on_interrupt(int) { g_stop = true; }
+// The first SIGINT/SIGTERM stops after the current generation; a second one ends the process at
+// once with the signal's own status (the last checkpoint is whole: it is written atomically).
+extern "C" void on_interrupt(int sig) {
+  if (g_stop.exchange(true)) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
+}
 
 struct TrainOptions {
   std::string env, params, output, checkpoint_dir, algo = "tpg", ppo_config, curve;
@@ -54,6 +62,8 @@ std::string format_duration(double s) {
 }
 
 int run_train(const TrainOptions& o) {
+  refuse_output_over_input(o.output, {o.env, o.params, o.ppo_config, o.curve});
+  for (const std::string& start : o.init_population) refuse_output_over_input(o.output, {start});
   if (o.algo == "ppo") {
     if (mpi_session().size() > 1)
       throw AgreedError(

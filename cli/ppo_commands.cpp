@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "cli/output_path.hpp"
 #include "core/forest/config.hpp"
 #include "core/ppo/config.hpp"
 #include "core/ppo/model.hpp"
@@ -20,7 +21,13 @@ namespace tpgx::cli {
 namespace {
 
 std::atomic<bool> g_ppo_stop{false};
-extern "C" void on_ppo_interrupt(int) { g_ppo_stop = true; }
+// As train's: the first signal stops after the current update, a second one at once.
+extern "C" void on_ppo_interrupt(int sig) {
+  if (g_ppo_stop.exchange(true)) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
+}
 
 std::string clock_text(double s) {
   char buf[32];
@@ -34,6 +41,7 @@ std::string clock_text(double s) {
 int run_ppo_training(const PpoTrainRequest& q) {
   if (q.steps == 0) throw ConfigError("--steps: required for --algo ppo (total environment steps)");
   if (q.output.empty()) throw ConfigError("-o: required");
+  refuse_output_over_input(q.output, {q.env, q.config, q.curve});
   const forest::ForestConfig env = forest::load_forest_config(q.env);
   const ppo::PpoConfig config =
       q.config.empty() ? ppo::PpoConfig{} : ppo::load_ppo_config(q.config);
