@@ -29,10 +29,13 @@ target_include_directories(test_robustness_train PRIVATE ${CMAKE_SOURCE_DIR})
 add_dependencies(test_robustness_train tpg-explain)
 
 # Hostile inputs at every loader (params, env configs, agents, .dot, traces, both checkpoint
-# formats): each refused with a ConfigError naming file and field.
+# formats): each refused with a ConfigError naming file and field. Outputs through the CLI.
 if(TARGET tpgx_explain AND TARGET tpgx_ppo)
   tpgx_add_test(test_bad_inputs
     SOURCES test_bad_inputs.cpp
     LIBS tpgx_train tpgx_explain tpgx_ppo)
   target_include_directories(test_bad_inputs PRIVATE ${CMAKE_SOURCE_DIR})
 endif()
+tpgx_add_test(test_bad_outputs SOURCES test_bad_outputs.cpp LIBS tpgx_util)
+target_include_directories(test_bad_outputs PRIVATE ${CMAKE_SOURCE_DIR})
+add_dependencies(test_bad_outputs tpg-explain)

@@ -1,0 +1,59 @@
+// Outputs that cannot or must not be written (issue 23), through the real tpg-explain: a missing
+// folder or a directory as -o, -o naming an input, report -o onto someone else's folder. Each is
+// bad input (exit status 2), and nothing is overwritten or deleted.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/util/atomic_file.hpp"
+#include "tests/common/cli.hpp"
+
+namespace tpgx {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ScratchDir;
+
+const std::string kSource = TPGX_SOURCE_DIR;
+
+void write_text(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+TEST(BadOutputs, OutputsThatCannotOrMustNotBeWrittenAreBadInput) {
+  const ScratchDir dir("bad_outputs");
+  const std::string agent = testing::shell_word(kSource + "/examples/agents/static50.json");
+  const std::string env = testing::shell_word(kSource + "/examples/envs/static50.json");
+  // -o into a missing folder, or onto a directory: exit 2, the path named.
+  testing::CliResult r =
+      testing::run_cli(dir.path(), "import " + agent + " -o " +
+                                       testing::shell_word((dir / "missing/a.json").string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
+  r = testing::run_cli(dir.path(),
+                       "import " + agent + " -o " + testing::shell_word(dir.path().string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("is a directory"), std::string::npos) << r.err;
+  // -o equal to the input: refused, the input left as it was.
+  const fs::path copy = dir / "agent.json";
+  fs::copy_file(kSource + "/examples/agents/static50.json", copy);
+  const std::string before = read_file(copy);
+  r = testing::run_cli(dir.path(),
+                       "prune " + testing::shell_word(copy.string()) + " --env " + env + " -o " +
+                           testing::shell_word((dir.path() / "." / "agent.json").string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("is the input"), std::string::npos) << r.err;
+  EXPECT_EQ(read_file(copy), before);
+  // report -o onto a folder of someone else's files: refused, the files kept.
+  const fs::path foreign = dir / "photos";
+  fs::create_directories(foreign);
+  write_text(foreign / "holiday.jpg", "not ours");
+  r = testing::run_cli(dir.path(), "report " + agent + " --env " + env + " -o " +
+                                       testing::shell_word(foreign.string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("holiday.jpg"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(foreign / "holiday.jpg"));
+}
+
+}  // namespace
+}  // namespace tpgx
