@@ -224,6 +224,10 @@ int run_train(const TrainOptions& o) {
                                : "; resume with --checkpoint " + o.checkpoint_dir + " --resume\n");
     return 130;
   }
+  if (trainer.generation() == 0)
+    throw tpgx::ConfigError(
+        "--generations / nbGenerations: 0 generations train nothing, so there is no agent to "
+        "write");
   const tpg::Agent agent = trainer.best_agent();
   if (is_lead_process()) tpg::save_agent(agent, o.output);
   log << "wrote " << o.output << (params.doValidation ? ": validation score " : ": score ")

@@ -55,5 +55,18 @@ TEST(BadOutputs, OutputsThatCannotOrMustNotBeWrittenAreBadInput) {
   EXPECT_TRUE(fs::exists(foreign / "holiday.jpg"));
 }
 
+// Nothing to write is bad input too (it was "no evaluated root yet", exit 3).
+TEST(BadCommandLines, ZeroGenerationsIsBadInput) {
+  const ScratchDir dir("zero_generations");
+  const testing::CliResult r = testing::run_cli(
+      dir.path(),
+      "train --env " + testing::shell_word(kSource + "/examples/envs/static50.json") +
+          " --params " + testing::shell_word(kSource + "/examples/params/study_best.json") +
+          " --seed 1 --generations 0 -o " + testing::shell_word((dir / "agent.json").string()));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--generations"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "agent.json"));
+}
+
 }  // namespace
 }  // namespace tpgx
