@@ -150,6 +150,25 @@ void Mlp<T>::backward(const T* grad_output, T* grad) {
 }
 
 template <class T>
+void Mlp<T>::input_gradient(const T* grad_output, T* grad_input) {
+  Workspace& w = *work_;
+  const int n = w.n;
+  const DenseKernels<T>& k = dense_kernels<T>();
+  for (int l = layers() - 1; l >= 0; --l) {
+    const int in = sizes_[l], out = sizes_[l + 1];
+    const T* d_out = l == layers() - 1 ? grad_output : w.delta[l].data();
+    const T* weights = params_.data() + weight_offset(l);
+    T* wt = w.transposed[l].data();
+    for (int o = 0; o < out; ++o)
+      for (int i = 0; i < in; ++i)
+        wt[i + static_cast<std::size_t>(o) * in] = weights[o + static_cast<std::size_t>(i) * out];
+    T* d_in = l == 0 ? grad_input : w.delta[l - 1].data();
+    k.gemm(in, n, out, wt, in, d_out, 1, out, d_in, in);
+    if (l > 0) k.activation_backward(in, n, w.act[l - 1].data(), activation_, d_in);
+  }
+}
+
+template <class T>
 void orthogonal_init(Mlp<T>& net, const std::vector<double>& gains, Rng& rng) {
   if (gains.size() != static_cast<std::size_t>(net.layers()))
     throw std::invalid_argument("orthogonal_init: " + std::to_string(gains.size()) + " gains for " +

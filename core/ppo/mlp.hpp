@@ -46,6 +46,10 @@ class Mlp {
   // Gradient of a loss with dL/doutput = grad_output (outputs() x n of the last forward) with
   // respect to every parameter, written (not added) to grad[0, parameter_count()).
   void backward(const T* grad_output, T* grad);
+  // Gradient of the same loss with respect to the input of the last forward (inputs() x n,
+  // written), for attribution; the parameters' gradients are not computed. Uses the kernels of
+  // backward, so it changes nothing of training.
+  void input_gradient(const T* grad_output, T* grad_input);
 
  private:
   struct Workspace;
