@@ -5,6 +5,8 @@ add_library(tpgx_render STATIC
   graph_dot.cpp
   graph_layout.cpp
   line_chart.cpp
+  svg_text.cpp
+  importance_chart.cpp
   colours.cpp
   trajectory_scene.cpp
   raster_backend.cpp

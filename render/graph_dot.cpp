@@ -38,7 +38,20 @@ std::string cat(const Parts&... parts) {
   return out;
 }
 
+void check_usage_fits(const Agent& agent, const GraphUsage& usage, const char* what) {
+  const auto& wins = usage.edge_wins;
+  if (wins.size() != agent.teams.size())
+    throw std::invalid_argument(std::string(what) + " has " + std::to_string(wins.size()) +
+                                " teams, the agent " + std::to_string(agent.teams.size()));
+  for (std::size_t t = 0; t < wins.size(); ++t)
+    if (wins[t].size() != agent.teams[t].edges.size())
+      throw std::invalid_argument(std::string(what) + " of team " + std::to_string(t) + " has " +
+                                  std::to_string(wins[t].size()) + " edges, the agent " +
+                                  std::to_string(agent.teams[t].edges.size()));
+}
+
 void check_fits(const Agent& agent, const GraphPictureOptions& options) {
+  if (options.visited) check_usage_fits(agent, *options.visited, "the visited set");
   if (options.usage) {
     const auto& wins = options.usage->edge_wins;
     if (wins.size() != agent.teams.size())
@@ -145,8 +158,13 @@ class GraphBuilder {
   // Programs are shared between edges: analyse each once.
   const std::string& summary(std::uint32_t program) {
     auto it = summaries_.find(program);
-    if (it == summaries_.end())
-      it = summaries_.emplace(program, program_summary(agent_, program)).first;
+    if (it == summaries_.end()) {
+      const bool formula =
+          program < options_.program_labels.size() && !options_.program_labels[program].empty();
+      const std::string label = formula ? cat("P", program, ": ", options_.program_labels[program])
+                                        : program_summary(agent_, program);
+      it = summaries_.emplace(program, label).first;
+    }
     return it->second;
   }
 
@@ -307,12 +325,13 @@ GraphSelection select_graph(const Agent& agent, const GraphPictureOptions& optio
       break;
     }
     case GraphSubgraph::kVisited: {
-      if (!options.usage && !options.highlight)
+      if (!options.visited && !options.usage && !options.highlight)
         throw std::invalid_argument("the visited subgraph needs usage statistics or a path");
+      const std::optional<GraphUsage>& shown = options.visited ? options.visited : options.usage;
       for (std::uint32_t t = 0; t < agent.teams.size(); ++t)
         for (std::uint32_t e = 0; e < agent.teams[t].edges.size(); ++e) {
           const EdgeKey key{t, e};
-          const bool used = (options.usage && options.usage->wins(key) > 0) ||
+          const bool used = (shown && shown->wins(key) > 0) ||
                             (options.highlight && options.highlight->edges.count(key));
           if (!used) continue;
           s.edges.push_back(key);

@@ -26,7 +26,8 @@ namespace tpgx::render {
 // Which part of the graph a picture shows.
 enum class GraphSubgraph {
   kReachable,  // what one root reaches (default: the first root)
-  kVisited,    // edges that won at least once (usage), or the highlighted path, and their ends
+  kVisited,    // edges that won at least once (`visited`, else usage), or the highlighted path,
+               // and their ends
   kAll,
 };
 // "reachable", "visited", "all". Throws std::invalid_argument naming the text otherwise.
@@ -55,7 +56,13 @@ struct GraphPictureOptions {
   GraphSubgraph subgraph = GraphSubgraph::kReachable;
   std::size_t root = 0;  // index into Agent::roots, for kReachable
   std::optional<GraphUsage> usage;
+  // For kVisited: the edges drawn are those with a nonzero count here (e.g. one episode's wins,
+  // or the edges exact pruning keeps), while `usage` still sets widths and labels. Default: usage.
+  std::optional<GraphUsage> visited;
   std::optional<GraphHighlight> highlight;
+  // Edge labels: the program's formula (explain/'s text, given per program) instead of its
+  // summary; a program without one (empty, or beyond the vector) keeps its summary.
+  std::vector<std::string> program_labels;
   std::size_t large_graph_teams = 150;  // above this many teams shown: LayoutTier::kLarge
 };
 

@@ -7,40 +7,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "render/svg_text.hpp"
+
 namespace tpgx::render {
 namespace {
-
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
-std::string number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", x);
-  return buf;
-}
 
 // Round tick values (1, 2 or 5 times a power of ten) covering [lo, hi], about `count` of them.
 std::vector<double> linear_ticks(double lo, double hi, int count) {
@@ -114,10 +84,10 @@ std::string line_chart_svg(const LineChart& c) {
       << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       << "<text x=\"" << c.width / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">"
-      << escape(c.title) << "</text>\n";
+      << xml_escape(c.title) << "</text>\n";
   // Grid and ticks.
   for (double t : linear_ticks(c.y_min, c.y_max, 5)) {
-    const std::string y = number(py(t));
+    const std::string y = svg_number(py(t));
     svg << "<line x1=\"" << left << "\" x2=\"" << left + plot_w << "\" y1=\"" << y << "\" y2=\""
         << y << "\" stroke=\"#e0e0e0\"/>\n<text x=\"" << left - 6 << "\" y=\"" << y
         << "\" dy=\"4\" text-anchor=\"end\">" << tick_label(t, false, c.y_percent) << "</text>\n";
@@ -129,7 +99,7 @@ std::string line_chart_svg(const LineChart& c) {
     x_ticks = linear_ticks(lo, hi, 6);
   }
   for (double t : x_ticks) {
-    const std::string x = number(px(t));
+    const std::string x = svg_number(px(t));
     svg << "<line x1=\"" << x << "\" x2=\"" << x << "\" y1=\"" << top << "\" y2=\"" << top + plot_h
         << "\" stroke=\"#e0e0e0\"/>\n<text x=\"" << x << "\" y=\"" << top + plot_h + 18
         << "\" text-anchor=\"middle\">" << tick_label(t, c.log_x, false) << "</text>\n";
@@ -137,15 +107,15 @@ std::string line_chart_svg(const LineChart& c) {
   svg << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << plot_w << "\" height=\""
       << plot_h << "\" fill=\"none\" stroke=\"#424242\"/>\n"
       << "<text x=\"" << left + plot_w / 2 << "\" y=\"" << c.height - 18
-      << "\" text-anchor=\"middle\">" << escape(c.x_label) << "</text>\n"
+      << "\" text-anchor=\"middle\">" << xml_escape(c.x_label) << "</text>\n"
       << "<text transform=\"translate(18," << top + plot_h / 2
-      << ") rotate(-90)\" text-anchor=\"middle\">" << escape(c.y_label) << "</text>\n";
+      << ") rotate(-90)\" text-anchor=\"middle\">" << xml_escape(c.y_label) << "</text>\n";
   // Series, then the legend in the lower right corner.
   for (const ChartSeries& s : c.series) {
     svg << "<polyline fill=\"none\" stroke-width=\"2\" stroke=\"" << hex_colour(s.colour) << "\""
         << (s.dashed ? " stroke-dasharray=\"6 4\"" : "") << " points=\"";
-    for (const auto& [x, y] : s.points) svg << number(px(x)) << "," << number(py(y)) << " ";
-    svg << "\"><title>" << escape(s.label) << "</title></polyline>\n";
+    for (const auto& [x, y] : s.points) svg << svg_number(px(x)) << "," << svg_number(py(y)) << " ";
+    svg << "\"><title>" << xml_escape(s.label) << "</title></polyline>\n";
   }
   const double lx = left + plot_w - 250, ly = top + plot_h - legend_h - 8;
   svg << "<rect x=\"" << lx - 8 << "\" y=\"" << ly - 6 << "\" width=\"252\" height=\""
@@ -156,7 +126,7 @@ std::string line_chart_svg(const LineChart& c) {
     svg << "<line x1=\"" << lx << "\" x2=\"" << lx + 24 << "\" y1=\"" << y << "\" y2=\"" << y
         << "\" stroke-width=\"2\" stroke=\"" << hex_colour(s.colour) << "\""
         << (s.dashed ? " stroke-dasharray=\"6 4\"" : "") << "/>\n<text x=\"" << lx + 30 << "\" y=\""
-        << y << "\" dy=\"4\">" << escape(s.label) << "</text>\n";
+        << y << "\" dy=\"4\">" << xml_escape(s.label) << "</text>\n";
   }
   svg << "</svg>\n";
   return svg.str();
