@@ -2,6 +2,8 @@
 # docs/trace-format.md). Knows core/ only: never render/, webview/ or cli/.
 add_library(tpgx_explain STATIC
   json_values.cpp
+  input_names.cpp
+  program_formula.cpp
   episode.cpp
   trace.cpp
   trace_json.cpp
@@ -9,7 +11,11 @@ add_library(tpgx_explain STATIC
   graph_structure.cpp
   stats.cpp
   attribution.cpp
-  synthetic_agent.cpp)
+  answer.cpp
+  importance.cpp
+  synthetic_agent.cpp
+  ppo_attribution.cpp
+  ppo_trace.cpp)
 target_include_directories(tpgx_explain PUBLIC ${CMAKE_SOURCE_DIR})
 if(TARGET Boost::headers)
   set(TPGX_EXPLAIN_BOOST Boost::headers)
@@ -17,7 +23,7 @@ else()
   set(TPGX_EXPLAIN_BOOST Boost::boost)
 endif()
 target_link_libraries(tpgx_explain
-  PUBLIC tpgx_tpg tpgx_forest tpgx_util nlohmann_json::nlohmann_json
+  PUBLIC tpgx_tpg tpgx_forest tpgx_ppo tpgx_util nlohmann_json::nlohmann_json
   PRIVATE ${TPGX_EXPLAIN_BOOST})
 
 # Pruning with proof (docs/pruning.md): interval bounds and the prune tiers.

@@ -8,10 +8,13 @@
 #include <numeric>
 
 #include "core/tpg/decision.hpp"
+#include "core/tpg/interpreter.hpp"
 #include "core/util/json_config.hpp"
 #include "core/util/rng.hpp"
+#include "explain/answer.hpp"
 #include "explain/episode.hpp"
 #include "explain/json_values.hpp"
+#include "explain/program_formula.hpp"
 
 namespace tpgx::explain {
 
@@ -39,14 +42,11 @@ struct PathRecorder : tpg::NullObserver {
   }
 };
 
-std::uint64_t attribution_stream(const EpisodeTrace& trace, std::size_t step) {
-  return hash_seq({trace.seed, trace.root, static_cast<std::uint64_t>(step)});
-}
-
 // The nearest change of action from `same` (recorded action) toward `changed` (another action),
-// to adjacent doubles, then confirmed by re-running both ends.
-template <class ActionAt>
-Crossing bisect(ActionAt& action_at, int original, double same, double changed) {
+// to adjacent doubles (searched with `action_at`), then confirmed by re-running both ends with
+// `confirm` (the engine).
+template <class ActionAt, class Confirm>
+Crossing bisect(ActionAt& action_at, Confirm& confirm, int original, double same, double changed) {
   for (int i = 0; i < 2200; ++i) {  // enough to reach adjacent doubles anywhere in [0, 1]
     const double mid = same + (changed - same) / 2;
     if (mid == same || mid == changed) break;
@@ -56,8 +56,8 @@ Crossing bisect(ActionAt& action_at, int original, double same, double changed) 
       changed = mid;
   }
   Crossing c;
-  const tpg::Decision at = action_at(changed);
-  const tpg::Decision before = action_at(same);
+  const tpg::Decision at = confirm(changed);
+  const tpg::Decision before = confirm(same);
   if (at.action_id != original && before.action_id == original) {
     c.found = true;
     c.threshold = changed;
@@ -68,19 +68,22 @@ Crossing bisect(ActionAt& action_at, int original, double same, double changed) 
   return c;
 }
 
-ojson crossing_json(const tpg::Agent* agent, const forest::ForestConfig& config,
-                    const char* direction, const Crossing& c) {
+ojson crossing_json(const tpg::Agent* agent, const char* direction, const Crossing& c) {
   ojson j{{"direction", direction},
           {"threshold", json_double<ojson>(c.threshold)},
           {"before", json_double<ojson>(c.before)},
           {"new_action", c.new_action_id},
           {"new_action_vertex", c.new_action_vertex}};
-  if (agent) j["new_action_label"] = action_vertex_label(*agent, config, c.new_action_vertex);
+  if (agent) j["new_action_label"] = c.new_action_label;
   j["confirmed"] = true;
   return j;
 }
 
 }  // namespace
+
+std::uint64_t attribution_stream(const EpisodeTrace& trace, std::size_t step) {
+  return hash_seq({trace.seed, trace.root, static_cast<std::uint64_t>(step)});
+}
 
 StepProbe::StepProbe(const tpg::CompiledAgent& agent, const EpisodeTrace& trace, std::size_t step)
     : agent_(agent), root_(trace.root_vertex), state_(agent) {
@@ -118,51 +121,183 @@ tpg::Decision StepProbe::decide(const double* observation) {
   return tpg::decide(agent_, state_, root_, observation);
 }
 
+namespace {
+
+// One team's clamped margin of its recorded winner from each edge's ranked bid (`ranked(k, edge)`
+// for its k-th edge), and the weakest over the recorded path: path_margin's rule, shared.
+template <class RankedBid>
+double team_margin(const tpg::CompiledAgent& agent, const StepProbe::Choice& choice,
+                   RankedBid&& ranked) {
+  const tpg::ExecTeam& team = agent.teams[choice.team];
+  double chosen = -kInf, other = -kInf;
+  for (std::uint32_t k = 0; k < team.edge_count; ++k) {
+    const double r = ranked(k, team.first_edge + k);
+    if (k == choice.winner)
+      chosen = r;
+    else
+      other = std::max(other, r);
+  }
+  const double margin = team.edge_count > 1 ? margin_between(chosen, other) : kInf;
+  return std::clamp(margin, -kMarginClamp, kMarginClamp);
+}
+
+template <class RankedBid>
+double weakest_margin(const tpg::CompiledAgent& agent, const std::vector<StepProbe::Choice>& path,
+                      RankedBid&& ranked) {
+  if (path.empty()) return 0;
+  double v = kMarginClamp;
+  for (const StepProbe::Choice& choice : path) v = std::min(v, team_margin(agent, choice, ranked));
+  return v;
+}
+
+constexpr std::size_t kMaxCachedPlayers = 16;  // per program: 2^16 remembered bids at most
+
+}  // namespace
+
 double StepProbe::path_margin(const double* observation) {
   if (path_.empty()) return 0;
   state_.begin_decision(observation);
   tpg::NullObserver none;
-  double v = kMarginClamp;
-  for (const Choice& choice : path_) {
-    const tpg::ExecTeam& team = agent_.teams[choice.team];
-    double chosen = -kInf, other = -kInf;
-    for (std::uint32_t k = 0; k < team.edge_count; ++k) {
-      const double r =
-          tpg::ranked_bid(state_.bid(agent_, agent_.edges[team.first_edge + k].program, none));
-      if (k == choice.winner)
-        chosen = r;
-      else
-        other = std::max(other, r);
+  return weakest_margin(agent_, path_, [&](std::uint32_t /*k*/, std::uint32_t edge) {
+    return tpg::ranked_bid(state_.bid(agent_, agent_.edges[edge].program, none));
+  });
+}
+
+void CoalitionMargin::Subset::reserve_cache() {
+  if (players.size() > kMaxCachedPlayers) return;
+  values.assign(std::size_t{1} << players.size(), 0.0);
+  known.assign(values.size(), 0);
+}
+
+std::size_t CoalitionMargin::Subset::key(const std::vector<char>& on) const {
+  std::size_t k = 0;
+  for (std::size_t j = 0; j < players.size() && j < kMaxCachedPlayers; ++j)
+    k |= static_cast<std::size_t>(on[players[j]] != 0) << j;
+  return k;
+}
+
+CoalitionMargin::CoalitionMargin(const StepProbe& probe, const std::vector<std::uint16_t>& players)
+    : agent_(probe.agent()),
+      players_(players),
+      observation_(probe.observation()),
+      original_(probe.observation()),
+      memory_(tpg::make_memory(probe.agent())),
+      teams_of_player_(players.size()) {
+  std::vector<int> player_of(observation_.size(), -1);
+  for (std::size_t i = 0; i < players_.size(); ++i) player_of[players_[i]] = static_cast<int>(i);
+  std::vector<int> entry_of(agent_.programs.size(), -1);
+  for (const StepProbe::Choice& choice : probe.path()) {
+    TeamMargin team;
+    team.team = choice.team;
+    team.winner = choice.winner;
+    const tpg::ExecTeam& code = agent_.teams[choice.team];
+    std::vector<char> reads(players_.size(), 0);
+    for (std::uint32_t e = code.first_edge; e < code.first_edge + code.edge_count; ++e) {
+      const std::uint32_t program = agent_.edges[e].program;
+      if (entry_of[program] < 0) {
+        entry_of[program] = static_cast<int>(programs_.size());
+        ProgramBids p;
+        p.program = program;
+        const tpg::ExecProgram& run = agent_.programs[program];
+        for (std::uint32_t r = run.first_read; r < run.first_read + run.read_count; ++r)
+          if (player_of[agent_.read_pool[r]] >= 0)
+            p.players.push_back(static_cast<std::uint32_t>(player_of[agent_.read_pool[r]]));
+        p.reserve_cache();
+        programs_.push_back(std::move(p));
+      }
+      team.edge_programs.push_back(static_cast<std::uint32_t>(entry_of[program]));
+      for (std::uint32_t i : programs_[static_cast<std::size_t>(entry_of[program])].players)
+        reads[i] = 1;
     }
-    const double margin = team.edge_count > 1 ? margin_between(chosen, other) : kInf;
-    v = std::min(v, std::clamp(margin, -kMarginClamp, kMarginClamp));
+    for (std::uint32_t i = 0; i < players_.size(); ++i)
+      if (reads[i]) {
+        team.players.push_back(i);
+        teams_of_player_[i].push_back(static_cast<std::uint32_t>(teams_.size()));
+      }
+    team.reserve_cache();
+    teams_.push_back(std::move(team));
   }
+  team_values_.assign(teams_.size(), 0.0);
+}
+
+double CoalitionMargin::bid(ProgramBids& p, const std::vector<char>& on) {
+  const std::size_t key = p.key(on);
+  if (!p.known.empty() && p.known[key]) return p.values[key];
+  for (std::uint32_t i : p.players) {
+    const std::uint16_t beam = players_[i];
+    observation_[beam] = on[i] ? original_[beam] : kBeamBaseline;
+  }
+  const double raw =
+      tpg::run_program(agent_, agent_.programs[p.program], memory_.data(), observation_.data());
+  for (std::uint32_t i : p.players) observation_[players_[i]] = original_[players_[i]];
+  if (!p.known.empty()) {
+    p.values[key] = raw;
+    p.known[key] = 1;
+  }
+  return raw;
+}
+
+// The team's clamped margin, by weakest_margin's rule for one team.
+double CoalitionMargin::margin(TeamMargin& t, const std::vector<char>& on) {
+  const std::size_t key = t.key(on);
+  if (!t.known.empty() && t.known[key]) return t.values[key];
+  const double value =
+      team_margin(agent_, {t.team, t.winner}, [&](std::uint32_t k, std::uint32_t /*edge*/) {
+        return tpg::ranked_bid(bid(programs_[t.edge_programs[k]], on));
+      });
+  if (!t.known.empty()) {
+    t.values[key] = value;
+    t.known[key] = 1;
+  }
+  return value;
+}
+
+double CoalitionMargin::smallest() const {
+  if (teams_.empty()) return 0;  // the root is an action: path_margin's 0
+  double v = kMarginClamp;
+  for (double m : team_values_) v = std::min(v, m);
   return v;
+}
+
+double CoalitionMargin::operator()(const std::vector<char>& on) {
+  for (std::size_t t = 0; t < teams_.size(); ++t) team_values_[t] = margin(teams_[t], on);
+  return smallest();
+}
+
+double CoalitionMargin::start(const std::vector<char>& on) {
+  on_ = on;
+  return (*this)(on_);
+}
+
+double CoalitionMargin::switch_on(std::size_t player) {
+  on_[player] = 1;
+  for (std::uint32_t t : teams_of_player_[player]) team_values_[t] = margin(teams_[t], on_);
+  return smallest();
 }
 
 Attribution attribute(StepProbe& probe, const AttributionOptions& options, std::uint64_t stream) {
   const std::vector<std::uint16_t>& read = probe.read_beams();
   const std::vector<double>& original = probe.observation();
   Attribution a;
-  std::vector<double> x = original;
-  a.value_all = probe.path_margin(x.data());
-  for (std::uint16_t b : read) x[b] = kBeamBaseline;
-  a.value_baseline = probe.path_margin(x.data());
   // A beam recorded at the baseline is a null player (in or out, the observation is the same):
   // its Shapley value is exactly 0 and leaving it out changes no other value.
   std::vector<std::uint16_t> beams;
   for (std::uint16_t b : read)
     if (original[b] != kBeamBaseline) beams.push_back(b);
   const std::size_t n = beams.size();
+  CoalitionMargin v_of(probe, beams);
+  std::vector<char> on(n, 1);
+  a.value_all = v_of(on);
+  std::fill(on.begin(), on.end(), 0);
+  a.value_baseline = v_of(on);
   std::vector<double> phi(n, 0.0);
 
   if (n <= options.exact_cap) {
     // v of every coalition, then phi_i = sum over S without i of |S|!(n-|S|-1)!/n! (v(S+i) - v(S)).
     std::vector<double> v(std::size_t{1} << n);
     for (std::size_t mask = 0; mask < v.size(); ++mask) {
-      for (std::size_t i = 0; i < n; ++i)
-        x[beams[i]] = (mask >> i) & 1 ? original[beams[i]] : kBeamBaseline;
-      v[mask] = probe.path_margin(x.data());
+      for (std::size_t i = 0; i < n; ++i) on[i] = static_cast<char>((mask >> i) & 1);
+      v[mask] = v_of(on);
     }
     std::vector<double> weight(n, 0.0);  // weight[s] = 1 / (n * C(n-1, s))
     for (std::size_t s = 0; s < n; ++s) {
@@ -187,11 +322,10 @@ Attribution attribute(StepProbe& probe, const AttributionOptions& options, std::
     std::iota(order.begin(), order.end(), 0);
     for (std::size_t p = 0; p < a.permutations; ++p) {
       for (std::size_t i = n - 1; i > 0; --i) std::swap(order[i], order[rng.below(i + 1)]);
-      for (std::uint16_t b : beams) x[b] = kBeamBaseline;
-      double previous = a.value_baseline;
+      std::fill(on.begin(), on.end(), 0);
+      double previous = v_of.start(on);  // the baseline's value
       for (std::size_t i : order) {
-        x[beams[i]] = original[beams[i]];
-        const double current = probe.path_margin(x.data());
+        const double current = v_of.switch_on(i);
         phi[i] += current - previous;
         previous = current;
       }
@@ -206,15 +340,83 @@ Attribution attribute(StepProbe& probe, const AttributionOptions& options, std::
   return a;
 }
 
+BeamSweep::BeamSweep(const StepProbe& probe)
+    : agent_(probe.agent()),
+      root_(probe.root()),
+      x_(probe.observation()),
+      original_(probe.observation()),
+      memory_(tpg::make_memory(probe.agent())),
+      recorded_bid_(probe.agent().programs.size(), 0.0),
+      recorded_known_(probe.agent().programs.size(), 0),
+      reads_beam_(probe.agent().programs.size(), 0) {}
+
+void BeamSweep::select(std::uint16_t beam) {
+  x_[beam_] = original_[beam_];
+  beam_ = beam;
+  for (std::size_t p = 0; p < agent_.programs.size(); ++p) {
+    const tpg::ExecProgram& code = agent_.programs[p];
+    const auto first = agent_.read_pool.begin() + code.first_read;
+    reads_beam_[p] = std::binary_search(first, first + code.read_count, beam);  // sorted read set
+  }
+}
+
+double BeamSweep::bid(std::uint32_t program) {
+  if (reads_beam_[program])
+    return tpg::run_program(agent_, agent_.programs[program], memory_.data(), x_.data());
+  // It does not read the beam: its bid is the one on the recorded observation.
+  if (!recorded_known_[program]) {
+    recorded_bid_[program] =
+        tpg::run_program(agent_, agent_.programs[program], memory_.data(), original_.data());
+    recorded_known_[program] = 1;
+  }
+  return recorded_bid_[program];
+}
+
+tpg::Decision BeamSweep::decide(double value) {
+  x_[beam_] = value;
+  tpg::Decision d;
+  if (!root_.is_team()) {
+    d.action_vertex = root_.index;
+    d.action_id = agent_.action_ids[root_.index];
+    d.path_length = 1;
+    return d;
+  }
+  std::uint32_t team = root_.index, length = 1;
+  while (true) {
+    const tpg::ExecTeam& t = agent_.teams[team];
+    std::uint32_t best_edge = t.first_edge;
+    double best = -kInf;
+    for (std::uint32_t e = t.first_edge; e < t.first_edge + t.edge_count; ++e) {
+      const double ranked = tpg::ranked_bid(bid(agent_.edges[e].program));
+      if (ranked >= best) {
+        best = ranked;
+        best_edge = e;
+      }
+    }
+    ++length;
+    const std::uint32_t dest = agent_.edges[best_edge].destination;
+    if (dest & tpg::kActionBit) {
+      d.action_vertex = dest & ~tpg::kActionBit;
+      d.action_id = agent_.action_ids[d.action_vertex];
+      d.path_length = length;
+      return d;
+    }
+    team = dest;
+  }
+}
+
 std::vector<BeamThreshold> counterfactual_thresholds(StepProbe& probe) {
   std::vector<BeamThreshold> out;
   std::vector<double> x = probe.observation();
   const int original = probe.action_id();
+  BeamSweep sweep(probe);
   for (std::uint16_t beam : probe.read_beams()) {
     BeamThreshold t;
     t.beam = beam;
     t.value = x[beam];
-    auto action_at = [&](double value) {
+    sweep.select(beam);
+    auto action_at = [&](double value) { return sweep.decide(value); };
+    auto confirm = [&](double value) {
       x[beam] = value;
       return probe.decide(x.data());
     };
@@ -224,7 +426,7 @@ std::vector<BeamThreshold> counterfactual_thresholds(StepProbe& probe) {
       const double g = static_cast<double>(i) / kThresholdGrid;
       if (g >= t.value) continue;
       if (action_at(g).action_id != original) {
-        t.lower = bisect(action_at, original, same, g);
+        t.lower = bisect(action_at, confirm, original, same, g);
         break;
       }
       same = g;
@@ -234,7 +436,7 @@ std::vector<BeamThreshold> counterfactual_thresholds(StepProbe& probe) {
       const double g = static_cast<double>(i) / kThresholdGrid;
       if (g <= t.value) continue;
       if (action_at(g).action_id != original) {
-        t.upper = bisect(action_at, original, same, g);
+        t.upper = bisect(action_at, confirm, original, same, g);
         break;
       }
       same = g;
@@ -336,30 +538,45 @@ StepExplanation explain_step(const tpg::Agent* agent, const EpisodeTrace& trace,
   e.has_agent = true;
   e.attribution = attribute(probe, options, attribution_stream(trace, step));
   e.thresholds = counterfactual_thresholds(probe);
+  for (BeamThreshold& t : e.thresholds)
+    for (Crossing* c : {&t.lower, &t.upper})
+      if (c->found) c->new_action_label = trace_action_label(*agent, trace, c->new_action_vertex);
   return e;
 }
 
 nlohmann::ordered_json why_to_json(const tpg::Agent* agent, const EpisodeTrace& trace,
                                    const StepExplanation& e,
                                    const std::vector<FragileStep>& fragile,
-                                   const std::vector<FidelityRow>& fidelity) {
+                                   const std::vector<FidelityRow>& fidelity,
+                                   const DecisionAnswer* answer) {
   const TraceStep& s = trace.steps[e.step];
+  const InputNames names = trace_input_names(trace);
   ojson j = document_header(kWhyFormatName, kWhyFormatVersion, trace.agent_hash);
   j["seed"] = trace.seed;
   j["root"] = trace.root;
   j["step"] = e.step;
-  j["state"] = uav_state_json(s.time, s.x, s.y, s.vx, s.vy);
+  if (trace.has_environment) {
+    j["state"] = uav_state_json(s.time, s.x, s.y, s.vx, s.vy);
+  } else {
+    j["source"] = "observations";  // a recorded row: no simulator, so no state
+    j["state"] = nullptr;
+  }
   j["action"] = ojson{{"id", s.action_id}, {"vertex", s.action_vertex}, {"label", s.action_label}};
+  if (answer) j["answer"] = answer_json(*answer);
   ojson path = ojson::array();
   for (const TeamVisit& v : trace.path(e.step)) {
     ojson edges = ojson::array();
     std::uint32_t k = 0;
-    for (const EdgeBid& b : trace.edges(v))
-      edges.push_back(ojson{{"edge", k++},
-                            {"program", b.program},
-                            {"raw_bid", json_double<ojson>(b.raw_bid)},
-                            {"ranked_bid", json_double<ojson>(b.ranked_bid)},
-                            {"destination", vertex_name(b.destination)}});
+    for (const EdgeBid& b : trace.edges(v)) {
+      ojson edge{{"edge", k++},
+                 {"program", b.program},
+                 {"raw_bid", json_double<ojson>(b.raw_bid)},
+                 {"ranked_bid", json_double<ojson>(b.ranked_bid)},
+                 {"destination", vertex_name(b.destination)}};
+      if (agent && b.program < agent->programs.size())
+        edge["formula"] = formula_json(program_formula(*agent, agent->programs[b.program]), names);
+      edges.push_back(std::move(edge));
+    }
     path.push_back(ojson{{"team", v.team},
                          {"winner", v.winner},
                          {"margin", json_double<ojson>(v.margin)},
@@ -368,13 +585,14 @@ nlohmann::ordered_json why_to_json(const tpg::Agent* agent, const EpisodeTrace& 
   j["path"] = std::move(path);
 
   const auto observation = trace.observation(e.step);
-  const auto distance = trace.distance(e.step);
   ojson read = ojson::array();
   for (std::size_t i = 0; i < e.read_beams.size(); ++i) {
     const std::uint16_t b = e.read_beams[i];
     ojson beam{{"beam", b},
+               {"name", names.label(b)},
                {"value", json_double<ojson>(observation[b])},
-               {"distance", json_double<ojson>(distance[b])}};
+               {"distance", trace.has_environment ? json_double<ojson>(trace.distance(e.step)[b])
+                                                  : ojson(nullptr)}};
     if (e.has_agent) beam["shapley"] = json_double<ojson>(e.attribution.beams[i].shapley);
     read.push_back(std::move(beam));
   }
@@ -402,8 +620,8 @@ nlohmann::ordered_json why_to_json(const tpg::Agent* agent, const EpisodeTrace& 
     ojson thresholds = ojson::array();
     for (const BeamThreshold& t : e.thresholds) {
       ojson crossings = ojson::array();
-      if (t.lower.found) crossings.push_back(crossing_json(agent, trace.config, "lower", t.lower));
-      if (t.upper.found) crossings.push_back(crossing_json(agent, trace.config, "upper", t.upper));
+      if (t.lower.found) crossings.push_back(crossing_json(agent, "lower", t.lower));
+      if (t.upper.found) crossings.push_back(crossing_json(agent, "upper", t.upper));
       ojson row{{"beam", t.beam}, {"value", json_double<ojson>(t.value)}};
       if (crossings.empty()) row["note"] = "no change within [0, 1]";
       row["crossings"] = std::move(crossings);

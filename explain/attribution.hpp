@@ -40,10 +40,14 @@ class StepProbe {
   // Positive: every recorded winner still wins outright. 0 for a root that is an action.
   double path_margin(const double* observation);
 
- private:
   struct Choice {
     std::uint32_t team, winner;  // winner: edge index within the team
   };
+  const std::vector<Choice>& path() const { return path_; }
+  const tpg::CompiledAgent& agent() const { return agent_; }
+  tpg::VertexRef root() const { return root_; }
+
+ private:
   const tpg::CompiledAgent& agent_;
   tpg::VertexRef root_;
   tpg::DecisionState state_;
@@ -51,6 +55,76 @@ class StepProbe {
   std::vector<std::uint16_t> read_beams_;
   std::vector<Choice> path_;
   int action_id_ = 0;
+};
+
+// v of StepProbe::path_margin for coalitions of `players` (read beams): player i at its recorded
+// value when on[i], else at kBeamBaseline, every other beam at its recorded value. A program's
+// bid depends only on the beams it reads, and a team's clamped margin only on the players its
+// edges' programs read, so each program runs once per combination of its players' states and
+// each team's margin is computed once per combination of its players' states, both remembered:
+// the values are path_margin's, bit for bit (v is the smallest team margin, and a minimum does
+// not depend on the order), at a fraction of the cost (tested against path_margin).
+class CoalitionMargin {
+ public:
+  CoalitionMargin(const StepProbe& probe, const std::vector<std::uint16_t>& players);
+  // v of the coalition `on` (one flag per player).
+  double operator()(const std::vector<char>& on);
+  // The same, incrementally: start from `on`, then switch players on one at a time.
+  double start(const std::vector<char>& on);
+  double switch_on(std::size_t player);
+
+ private:
+  // Bits of `on` at `players` (indices into the players), as a key of 2^players.size() values.
+  struct Subset {
+    std::vector<std::uint32_t> players;
+    std::vector<double> values;  // per key, when cached (at most kMaxCachedPlayers players)
+    std::vector<char> known;
+    void reserve_cache();
+    std::size_t key(const std::vector<char>& on) const;
+  };
+  struct ProgramBids : Subset {
+    std::uint32_t program = 0;
+  };
+  struct TeamMargin : Subset {
+    std::uint32_t team = 0, winner = 0;
+    std::vector<std::uint32_t> edge_programs;  // per edge: its entry in programs_
+  };
+  double bid(ProgramBids& p, const std::vector<char>& on);
+  double margin(TeamMargin& t, const std::vector<char>& on);
+  double smallest() const;
+
+  const tpg::CompiledAgent& agent_;
+  std::vector<std::uint16_t> players_;
+  std::vector<double> observation_;  // the recorded one; players set per run, then restored
+  std::vector<double> original_;
+  std::vector<double> memory_;
+  std::vector<ProgramBids> programs_;
+  std::vector<TeamMargin> teams_;
+  std::vector<std::vector<std::uint32_t>> teams_of_player_;
+  std::vector<double> team_values_;  // the current margin of each team (incremental use)
+  std::vector<char> on_;
+};
+
+// The step's decision with one beam set to other values, fast: the programs that do not read the
+// beam keep their recorded bids (remembered once), the others run, and the path is followed by
+// tpg::decide's rule (highest ranked bid, NaN as -inf, ties to the last edge). It searches the
+// thresholds; every crossing reported is then confirmed by the engine itself (StepProbe::decide),
+// and a test holds its decisions equal to the engine's.
+class BeamSweep {
+ public:
+  explicit BeamSweep(const StepProbe& probe);
+  void select(std::uint16_t beam);  // the beam that varies (the others at their recorded values)
+  tpg::Decision decide(double value);
+
+ private:
+  double bid(std::uint32_t program);
+
+  const tpg::CompiledAgent& agent_;
+  tpg::VertexRef root_;
+  std::vector<double> x_, original_, memory_;
+  std::vector<double> recorded_bid_;
+  std::vector<char> recorded_known_, reads_beam_;
+  std::uint16_t beam_ = 0;
 };
 
 struct AttributionOptions {
@@ -76,6 +150,10 @@ struct Attribution {
   std::vector<BeamAttribution> beams;  // the read beams, ascending
 };
 
+// The sampling stream of step `step` of `trace` (explain_step and every caller that must give
+// the same values use it).
+std::uint64_t attribution_stream(const EpisodeTrace& trace, std::size_t step);
+
 // Shapley values of v over the step's read beams (efficiency: they sum to value_all -
 // value_baseline, exactly when exact, and for every sampled permutation as well). Beams recorded
 // at the baseline are null players: exactly 0, and left out of the computation.
@@ -88,6 +166,7 @@ struct Crossing {
   double before = 0;     // ... and not here (the adjacent double on the recorded value's side)
   int new_action_id = 0;
   std::uint32_t new_action_vertex = 0;
+  std::string new_action_label;  // filled by explain_step (needs the agent's labels)
 };
 
 struct BeamThreshold {
@@ -141,11 +220,14 @@ StepExplanation explain_step(const tpg::Agent* agent, const EpisodeTrace& trace,
 
 inline constexpr const char* kWhyFormatName = "tpg-explain-why";
 inline constexpr int kWhyFormatVersion = 1;
-// The why document (docs/trace-format.md, "Why document"). `agent` labels the new actions.
+struct DecisionAnswer;
+// The why document (docs/trace-format.md, "Why document"). `agent` labels the new actions and
+// gives each edge's program as a formula; `answer` (answer.hpp), when given, is its "answer".
 nlohmann::ordered_json why_to_json(const tpg::Agent* agent, const EpisodeTrace& trace,
                                    const StepExplanation& explanation,
                                    const std::vector<FragileStep>& fragile,
-                                   const std::vector<FidelityRow>& fidelity);
+                                   const std::vector<FidelityRow>& fidelity,
+                                   const DecisionAnswer* answer = nullptr);
 
 // The sentence stating which quantity the Shapley values attribute (reports print it).
 extern const char* const kAttributedQuantity;

@@ -43,9 +43,11 @@ Agent strip_introns(const Agent& a) {
   return out;
 }
 
-// Edges that interval arithmetic proves never win: a later sibling whose ranked bid is always
-// >= theirs, or an earlier one whose ranked bid is always > theirs (ties go to the last edge).
-Agent remove_interval_losers(const Agent& a) {
+Agent remove_interval_losers(const Agent& a) { return remove_edges(a, interval_losers(a)); }
+
+}  // namespace
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> interval_losers(const Agent& a) {
   std::vector<BidInterval> bounds;
   bounds.reserve(a.programs.size());
   for (const tpg::Program& p : a.programs) bounds.push_back(program_bid_bounds(a, p));
@@ -63,8 +65,10 @@ Agent remove_interval_losers(const Agent& a) {
       if (dominated) losers.emplace_back(t, e);
     }
   }
-  return remove_edges(a, losers);
+  return losers;
 }
+
+namespace {
 
 // A non-root team with one edge always follows it: its parents' edges can point past it.
 Agent collapse_single_edge_teams(const Agent& a, std::size_t& collapsed) {

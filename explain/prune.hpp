@@ -65,6 +65,11 @@ Verification verify_same_decisions(const tpg::Agent& original, std::uint32_t ori
 nlohmann::ordered_json prune_report_json(const PruneResult& result, const std::string& source_hash);
 std::string prune_report_text(const PruneResult& result);
 
+// Edges (team, edge index) that interval arithmetic proves can never win for any observation in
+// [0, 1]^n: a later sibling whose ranked bid is always >= theirs, or an earlier one whose ranked
+// bid is always > theirs (ties go to the last edge). What exact pruning removes first.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> interval_losers(const tpg::Agent& agent);
+
 // Pieces, for tests: removing edges by (team, edge index) then what becomes unreachable.
 tpg::Agent remove_edges(const tpg::Agent& agent,
                         const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges);

@@ -279,6 +279,7 @@ nlohmann::ordered_json stats_to_json(const tpg::Agent& agent, const UsageStats& 
   j["path_length"] = ojson{{"histogram", std::move(lengths)}, {"mean", total / decisions}};
   j["visit_margin"] = distribution_json(s.visit_margin);
   j["decision_margin"] = distribution_json(s.decision_margin);
+  j["importance"] = s.importance ? importance_json(*s.importance) : ojson(nullptr);
   return j;
 }
 

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "core/tpg/agent.hpp"
 #include "core/util/seed_range.hpp"
 #include "explain/graph_structure.hpp"
+#include "explain/importance.hpp"
 
 namespace tpgx::explain {
 
@@ -51,6 +53,8 @@ struct UsageStats {
   Distribution visit_margin;                         // the margin of every team visit
   Distribution decision_margin;  // per decision: the smallest margin along its path
   GraphStructure structure;
+  // Global beam importance over the same decisions (collect_importance), when computed.
+  std::optional<BeamImportance> importance;
 
   // Among reachable teams / their edges / their programs: the ones never used.
   std::vector<std::uint32_t> never_visited_teams() const;

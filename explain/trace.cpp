@@ -4,6 +4,7 @@
 
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/decision.hpp"
+#include "core/util/json_config.hpp"
 #include "explain/episode.hpp"
 
 namespace tpgx::explain {
@@ -17,20 +18,31 @@ class TraceRecorder {
       : trace_(trace), agent_(agent), labels_(labels), max_steps_(max_steps) {}
 
   void before_decision(const forest::ForestEnv& env) {
+    TraceStep& s = begin_step(env.observation(), static_cast<std::uint32_t>(env.steps()));
     const std::uint32_t n = trace_.observation_size;
-    observation_ = env.observation();
-    trace_.observations.insert(trace_.observations.end(), observation_, observation_ + n);
     trace_.distances.insert(trace_.distances.end(), env.lidar_distances(),
                             env.lidar_distances() + n);
+    record_uav_state(s, env);
+  }
+
+  // A decision on a recorded observation (no environment): begin_step, decide, end_decision.
+  TraceStep& begin_step(const double* observation, std::uint32_t step) {
+    const std::uint32_t n = trace_.observation_size;
+    observation_ = observation;
+    trace_.observations.insert(trace_.observations.end(), observation_, observation_ + n);
     TraceStep& s = trace_.steps.emplace_back();
-    s.step = static_cast<std::uint32_t>(env.steps());
-    s.time = env.time();
-    s.x = env.x();
-    s.y = env.y();
-    s.vx = env.vx();
-    s.vy = env.vy();
+    s.step = step;
     s.first_visit = static_cast<std::uint32_t>(trace_.visits.size());
     s.first_run = static_cast<std::uint32_t>(trace_.runs.size());
+    return s;
+  }
+  void end_decision(const tpg::Decision& decision) {
+    TraceStep& s = trace_.steps.back();
+    s.visit_count = static_cast<std::uint32_t>(trace_.visits.size()) - s.first_visit;
+    s.run_count = static_cast<std::uint32_t>(trace_.runs.size()) - s.first_run;
+    s.action_id = decision.action_id;
+    s.action_vertex = decision.action_vertex;
+    s.action_label = labels_[decision.action_vertex];
   }
 
   void on_team(std::uint32_t team) {
@@ -62,12 +74,8 @@ class TraceRecorder {
   }
 
   void after_step(const forest::ForestEnv& env, const tpg::Decision& decision) {
+    end_decision(decision);
     TraceStep& s = trace_.steps.back();
-    s.visit_count = static_cast<std::uint32_t>(trace_.visits.size()) - s.first_visit;
-    s.run_count = static_cast<std::uint32_t>(trace_.runs.size()) - s.first_run;
-    s.action_id = decision.action_id;
-    s.action_vertex = decision.action_vertex;
-    s.action_label = labels_[decision.action_vertex];
     ppo_return_ += env.last_ppo_reward();
     s.tpg_score = env.tpg_score();
     s.ppo_reward = env.last_ppo_reward();
@@ -99,6 +107,25 @@ class TraceRecorder {
 
 }  // namespace
 
+void record_uav_state(TraceStep& step, const forest::ForestEnv& env) {
+  step.time = env.time();
+  step.x = env.x();
+  step.y = env.y();
+  step.vx = env.vx();
+  step.vy = env.vy();
+}
+
+void record_episode_end(EpisodeTrace& trace, const forest::ForestEnv& env, double ppo_return) {
+  trace.outcome = env.outcome();
+  trace.final_time = env.time();
+  trace.final_x = env.x();
+  trace.final_y = env.y();
+  trace.final_vx = env.vx();
+  trace.final_vy = env.vy();
+  trace.tpg_score = env.tpg_score();
+  trace.ppo_return = ppo_return;
+}
+
 std::vector<std::uint16_t> EpisodeTrace::read_beams(std::size_t step) const {
   std::vector<std::uint16_t> beams;
   for (const ProgramRun& run : programs(step))
@@ -106,6 +133,12 @@ std::vector<std::uint16_t> EpisodeTrace::read_beams(std::size_t step) const {
   std::sort(beams.begin(), beams.end());
   beams.erase(std::unique(beams.begin(), beams.end()), beams.end());
   return beams;
+}
+
+std::string trace_action_label(const tpg::Agent& agent, const EpisodeTrace& trace,
+                               std::uint32_t vertex) {
+  if (trace.has_environment) return action_vertex_label(agent, trace.config, vertex);
+  return agent.actions.at(vertex).label;
 }
 
 EpisodeTrace trace_episode(const tpg::Agent& agent, const forest::ForestConfig& config,
@@ -120,6 +153,33 @@ EpisodeTrace trace_episode(const tpg::Agent& agent, const tpg::CompiledAgent& co
                            std::uint64_t seed, std::uint32_t root) {
   EpisodeTrace trace;
   trace_episode_into(trace, agent, compiled, agent_hash, config, seed, root);
+  return trace;
+}
+
+EpisodeTrace trace_observations(const tpg::Agent& agent, const ObservationTable& table,
+                                std::uint32_t root) {
+  if (table.width != static_cast<std::size_t>(agent.observation_size))
+    throw ConfigError("the observations have " + std::to_string(table.width) +
+                      " values per row but the agent reads " +
+                      std::to_string(agent.observation_size));
+  EpisodeTrace trace;
+  trace.has_environment = false;
+  trace.agent_hash = tpg::agent_hash(agent);
+  trace.root = root;
+  trace.root_vertex = root_vertex(agent, root);
+  trace.observation_size = static_cast<std::uint32_t>(agent.observation_size);
+  trace.config.n_lidar_beams = agent.observation_size;  // unused, but kept consistent
+  const tpg::CompiledAgent compiled = tpg::compile_agent(agent);
+  std::vector<std::string> labels;
+  for (const tpg::ActionVertex& a : agent.actions) labels.push_back(a.label);
+  tpg::DecisionState state(compiled);
+  TraceRecorder recorder(trace, compiled, labels, 1);
+  trace.steps.reserve(table.rows());
+  trace.observations.reserve(table.values.size());
+  for (std::size_t i = 0; i < table.rows(); ++i) {
+    recorder.begin_step(table.row(i), static_cast<std::uint32_t>(i));
+    recorder.end_decision(tpg::decide(compiled, state, trace.root_vertex, table.row(i), recorder));
+  }
   return trace;
 }
 
@@ -153,13 +213,7 @@ void trace_episode_into(EpisodeTrace& trace, const tpg::Agent& agent,
   tpg::DecisionState state(compiled);
   TraceRecorder recorder(trace, compiled, labels, max_steps);
   trace.outcome = play_episode(compiled, state, env, seed, trace.root_vertex, recorder);
-  trace.final_time = env.time();
-  trace.final_x = env.x();
-  trace.final_y = env.y();
-  trace.final_vx = env.vx();
-  trace.final_vy = env.vy();
-  trace.tpg_score = env.tpg_score();
-  trace.ppo_return = trace.steps.empty() ? 0.0 : trace.steps.back().ppo_return;
+  record_episode_end(trace, env, trace.steps.empty() ? 0.0 : trace.steps.back().ppo_return);
 }
 
 }  // namespace tpgx::explain

@@ -12,6 +12,7 @@
 #include "core/forest/env.hpp"
 #include "core/tpg/agent.hpp"
 #include "core/tpg/compiled_agent.hpp"
+#include "core/util/csv.hpp"
 
 namespace tpgx::explain {
 
@@ -60,13 +61,20 @@ struct TraceStep {
   forest::Outcome outcome = forest::Outcome::Running;  // after the action
 };
 
+// Who acted: a TPG agent (paths, bids, programs) or a PPO model (logits; no path).
+enum class TracePolicy : std::uint8_t { kTpg, kPpo };
+
 struct EpisodeTrace {
-  std::string agent_hash;  // tpg::agent_hash of the agent that acted
+  TracePolicy policy = TracePolicy::kTpg;
+  std::string agent_hash;  // tpg::agent_hash of the agent that acted (PPO: ppo_model_hash)
   forest::ForestConfig config;
   std::uint64_t seed = 0;
   std::uint32_t root = 0;  // index into the agent's roots
   tpg::VertexRef root_vertex;
   std::uint32_t observation_size = 0;  // == config.n_lidar_beams
+  // false: decisions on recorded observations of any environment (observation_trace.hpp), with
+  // no simulator behind them: no state, distances, rewards or outcome, and `config` unused.
+  bool has_environment = true;
 
   std::vector<TraceStep> steps;
   std::vector<double> observations;  // steps x observation_size, normalised to [0, 1]
@@ -75,6 +83,8 @@ struct EpisodeTrace {
   std::vector<EdgeBid> bids;
   std::vector<ProgramRun> runs;
   std::vector<BeamRead> reads;
+  std::uint32_t action_count = 0;  // PPO: logits per step (the policy's outputs)
+  std::vector<float> logits;       // PPO: steps x action_count, the float32 logits it acted on
 
   forest::Outcome outcome = forest::Outcome::Running;
   double final_time = 0, final_x = 0, final_y = 0, final_vx = 0, final_vy = 0;
@@ -98,9 +108,22 @@ struct EpisodeTrace {
   std::span<const BeamRead> read_values(const ProgramRun& run) const {
     return {reads.data() + run.first_read, run.read_count};
   }
+  std::span<const float> step_logits(std::size_t step) const {
+    return {logits.data() + step * action_count, action_count};
+  }
   // The union of the read sets of the step's programs, ascending.
   std::vector<std::uint16_t> read_beams(std::size_t step) const;
 };
+
+// The label of action vertex `vertex` in `trace`'s setting: the agent's own label, else the
+// forest's (an empty label for recorded observations of another environment).
+std::string trace_action_label(const tpg::Agent& agent, const EpisodeTrace& trace,
+                               std::uint32_t vertex);
+
+// What every recorder (TPG, PPO) writes from the simulator: the UAV state of a step before its
+// decision, and the episode's end (outcome, final state, scores).
+void record_uav_state(TraceStep& step, const forest::ForestEnv& env);
+void record_episode_end(EpisodeTrace& trace, const forest::ForestEnv& env, double ppo_return);
 
 // Plays the episode of `seed` from root index `root` and records every decision. Throws
 // tpgx::ConfigError when the agent does not fit the environment or the root does not exist.
@@ -110,6 +133,12 @@ EpisodeTrace trace_episode(const tpg::Agent& agent, const forest::ForestConfig& 
 EpisodeTrace trace_episode(const tpg::Agent& agent, const tpg::CompiledAgent& compiled,
                            const std::string& agent_hash, const forest::ForestConfig& config,
                            std::uint64_t seed, std::uint32_t root);
+// The decisions of root index `root` on every row of `table` (recorded observations of any
+// environment: the row width must be the agent's observation size), as a trace without an
+// environment: step k is row k; no state, distances, rewards or outcome. Throws
+// tpgx::ConfigError when the width does not fit or the root does not exist.
+EpisodeTrace trace_observations(const tpg::Agent& agent, const ObservationTable& table,
+                                std::uint32_t root = 0);
 // Records into `trace`, replacing its content but keeping its arrays' capacity, so that
 // repeated traces (one EpisodeTrace reused, as a MuJoCo mjData is) allocate nothing once warm.
 void trace_episode_into(EpisodeTrace& trace, const tpg::Agent& agent,

@@ -66,6 +66,10 @@ void compare_step(Comparer& c, const EpisodeTrace& a, const EpisodeTrace& b, std
     if (!same_double(a.distance(i)[k], b.distance(i)[k]))
       c.value("distances[" + std::to_string(k) + "]", a.distance(i)[k], b.distance(i)[k]);
   }
+  if (a.policy == TracePolicy::kPpo && b.policy == TracePolicy::kPpo)
+    for (std::size_t k = 0; k < a.action_count && !c.differs(); ++k)
+      if (!same_double(a.step_logits(i)[k], b.step_logits(i)[k]))
+        c.value("logits[" + std::to_string(k) + "]", a.step_logits(i)[k], b.step_logits(i)[k]);
   c.exact("path length", s.visit_count, t.visit_count);
   for (std::size_t v = 0; v < s.visit_count && !c.differs(); ++v) {
     const TeamVisit& va = a.path(i)[v];
@@ -118,6 +122,8 @@ std::string TraceDifference::describe() const {
 
 std::optional<TraceDifference> first_difference(const EpisodeTrace& a, const EpisodeTrace& b) {
   Comparer c;
+  c.exact("policy", a.policy == TracePolicy::kPpo ? std::string("ppo") : std::string("tpg"),
+          b.policy == TracePolicy::kPpo ? std::string("ppo") : std::string("tpg"));
   c.exact("agent_hash", a.agent_hash, b.agent_hash);
   c.exact("env", a.config, b.config);
   c.exact("seed", a.seed, b.seed);

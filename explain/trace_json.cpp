@@ -1,5 +1,8 @@
 #include "explain/trace_json.hpp"
 
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 
 #include "core/forest/config.hpp"
@@ -21,6 +24,19 @@ ojson doubles(std::span<const double> values) {
   return a;
 }
 
+// A float32 logit as the shortest decimal that reads back to the same float.
+ojson float_number(float v) {
+  if (!std::isfinite(v)) return number(v);
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf - 1, v);
+  *r.ptr = '\0';
+  return std::strtod(buf, nullptr);
+}
+
+// Version 2: what can be derived is left out (the observation is distances / lidar_range, a
+// ranked bid is the raw bid with NaN -> -inf, a margin comes from the ranked bids, a run's bid
+// from its edges, a read value from the observation) and derived again on reading, exactly as
+// the recorder computes it.
 ojson step_json(const EpisodeTrace& t, std::size_t i) {
   const TraceStep& s = t.steps[i];
   ojson j;
@@ -30,31 +46,30 @@ ojson step_json(const EpisodeTrace& t, std::size_t i) {
   j["y"] = number(s.y);
   j["vx"] = number(s.vx);
   j["vy"] = number(s.vy);
-  j["observation"] = doubles(t.observation(i));
   j["distances"] = doubles(t.distance(i));
-  ojson path = ojson::array();
-  for (const TeamVisit& v : t.path(i)) {
-    ojson edges = ojson::array();
-    for (const EdgeBid& b : t.edges(v))
-      edges.push_back(ojson::array(
-          {b.program, number(b.raw_bid), number(b.ranked_bid), vertex_name(b.destination)}));
-    path.push_back(ojson{{"team", v.team},
-                         {"edges", std::move(edges)},
-                         {"winner", v.winner},
-                         {"margin", number(v.margin)}});
+  if (t.policy == TracePolicy::kPpo) {
+    ojson logits = ojson::array();
+    for (float v : t.step_logits(i)) logits.push_back(float_number(v));
+    j["logits"] = std::move(logits);
+  } else {
+    ojson path = ojson::array();
+    for (const TeamVisit& v : t.path(i)) {
+      ojson edges = ojson::array();
+      for (const EdgeBid& b : t.edges(v))
+        edges.push_back(ojson::array({b.program, number(b.raw_bid), vertex_name(b.destination)}));
+      path.push_back(ojson{{"team", v.team}, {"edges", std::move(edges)}, {"winner", v.winner}});
+    }
+    j["path"] = std::move(path);
+    ojson programs = ojson::array();
+    for (const ProgramRun& r : t.programs(i)) {
+      ojson beams = ojson::array();
+      for (const BeamRead& b : t.read_values(r)) beams.push_back(b.beam);
+      programs.push_back(ojson::array({r.program, r.effective_lines, std::move(beams)}));
+    }
+    j["programs"] = std::move(programs);
+    j["action_vertex"] = s.action_vertex;
   }
-  j["path"] = std::move(path);
-  ojson programs = ojson::array();
-  for (const ProgramRun& r : t.programs(i)) {
-    ojson reads = ojson::array();
-    for (const BeamRead& b : t.read_values(r))
-      reads.push_back(ojson::array({b.beam, number(b.value)}));
-    programs.push_back(
-        ojson::array({r.program, number(r.raw_bid), r.effective_lines, std::move(reads)}));
-  }
-  j["programs"] = std::move(programs);
   j["action"] = s.action_id;
-  j["action_vertex"] = s.action_vertex;
   j["action_label"] = s.action_label;
   j["tpg_score"] = number(s.tpg_score);
   j["ppo_reward"] = number(s.ppo_reward);
@@ -66,11 +81,15 @@ ojson step_json(const EpisodeTrace& t, std::size_t i) {
 // The document without its steps (they are written one per line).
 ojson header_json(const EpisodeTrace& t) {
   ojson j = document_header(kTraceFormatName, kTraceFormatVersion, t.agent_hash);
+  j["policy"] = t.policy == TracePolicy::kPpo ? "ppo" : "tpg";
   j["env"] = ojson(forest::forest_config_to_json(t.config));
   j["seed"] = t.seed;
-  j["root"] = t.root;
-  j["root_vertex"] = vertex_name(t.root_vertex);
+  if (t.policy == TracePolicy::kTpg) {
+    j["root"] = t.root;
+    j["root_vertex"] = vertex_name(t.root_vertex);
+  }
   j["observation_size"] = t.observation_size;
+  if (t.policy == TracePolicy::kPpo) j["action_count"] = t.action_count;
   j["outcome"] = forest::outcome_name(t.outcome);
   j["steps_taken"] = t.steps.size();
   j["final"] = uav_state_json(t.final_time, t.final_x, t.final_y, t.final_vx, t.final_vy);
@@ -107,12 +126,8 @@ void read_doubles(const JsonReader& r, std::size_t n, std::vector<double>& out) 
   for (std::size_t k = 0; k < n; ++k) out.push_back(r.at(k).number());
 }
 
-void read_step(const JsonReader& r, EpisodeTrace& t) {
-  static const char* const kKeys[] = {
-      "step",         "time",      "x",          "y",          "vx",      "vy",
-      "observation",  "distances", "path",       "programs",   "action",  "action_vertex",
-      "action_label", "tpg_score", "ppo_reward", "ppo_return", "outcome", nullptr};
-  r.allow_only(kKeys);
+// The fields every step version shares: the UAV state before the decision ...
+TraceStep& read_step_state(const JsonReader& r, EpisodeTrace& t) {
   TraceStep& s = t.steps.emplace_back();
   s.step = u32(r["step"]);
   s.time = r["time"].number();
@@ -120,6 +135,26 @@ void read_step(const JsonReader& r, EpisodeTrace& t) {
   s.y = r["y"].number();
   s.vx = r["vx"].number();
   s.vy = r["vy"].number();
+  return s;
+}
+
+// ... and what the action led to.
+void read_step_result(const JsonReader& r, TraceStep& s) {
+  s.action_label = r["action_label"].string();
+  s.tpg_score = r["tpg_score"].number();
+  s.ppo_reward = r["ppo_reward"].number();
+  s.ppo_return = r["ppo_return"].number();
+  s.outcome = parse_outcome(r["outcome"]);
+}
+
+// Version 1: every field spelled out (docs/trace-format.md, "Version 1").
+void read_step_v1(const JsonReader& r, EpisodeTrace& t) {
+  static const char* const kKeys[] = {
+      "step",         "time",      "x",          "y",          "vx",      "vy",
+      "observation",  "distances", "path",       "programs",   "action",  "action_vertex",
+      "action_label", "tpg_score", "ppo_reward", "ppo_return", "outcome", nullptr};
+  r.allow_only(kKeys);
+  TraceStep& s = read_step_state(r, t);
   read_doubles(r["observation"], t.observation_size, t.observations);
   read_doubles(r["distances"], t.observation_size, t.distances);
 
@@ -167,11 +202,110 @@ void read_step(const JsonReader& r, EpisodeTrace& t) {
   }
   s.action_id = static_cast<int>(r["action"].integer(0, t.config.nb_actions - 1));
   s.action_vertex = u32(r["action_vertex"]);
-  s.action_label = r["action_label"].string();
-  s.tpg_score = r["tpg_score"].number();
-  s.ppo_reward = r["ppo_reward"].number();
-  s.ppo_return = r["ppo_return"].number();
-  s.outcome = parse_outcome(r["outcome"]);
+  read_step_result(r, s);
+}
+
+// Version 2 (docs/trace-format.md): reads what the writer wrote and derives the rest exactly as
+// the recorder computed it.
+void read_step_v2(const JsonReader& r, EpisodeTrace& t) {
+  const bool ppo = t.policy == TracePolicy::kPpo;
+  static const char* const kTpgKeys[] = {"step",
+                                         "time",
+                                         "x",
+                                         "y",
+                                         "vx",
+                                         "vy",
+                                         "distances",
+                                         "path",
+                                         "programs",
+                                         "action",
+                                         "action_vertex",
+                                         "action_label",
+                                         "tpg_score",
+                                         "ppo_reward",
+                                         "ppo_return",
+                                         "outcome",
+                                         nullptr};
+  static const char* const kPpoKeys[] = {"step",       "time",         "x",         "y",
+                                         "vx",         "vy",           "distances", "logits",
+                                         "action",     "action_label", "tpg_score", "ppo_reward",
+                                         "ppo_return", "outcome",      nullptr};
+  r.allow_only(ppo ? kPpoKeys : kTpgKeys);
+  TraceStep& s = read_step_state(r, t);
+  const std::size_t first = t.distances.size();
+  read_doubles(r["distances"], t.observation_size, t.distances);
+  // The environment's observation is exactly this division (core/forest/env.cpp).
+  for (std::size_t k = first; k < t.distances.size(); ++k)
+    t.observations.push_back(t.distances[k] / t.config.lidar_range);
+  s.first_visit = static_cast<std::uint32_t>(t.visits.size());
+  s.first_run = static_cast<std::uint32_t>(t.runs.size());
+  s.action_id = static_cast<int>(r["action"].integer(0, t.config.nb_actions - 1));
+  if (ppo) {
+    const JsonReader logits = r["logits"];
+    logits.array_size(t.action_count);
+    for (std::size_t k = 0; k < t.action_count; ++k) {
+      const double v = logits.at(k).number();
+      if (std::isfinite(v) && std::abs(v) > 3.5e38) logits.at(k).fail("not a float32 value");
+      t.logits.push_back(static_cast<float>(v));
+    }
+    s.action_vertex = static_cast<std::uint32_t>(s.action_id);
+  } else {
+    const JsonReader path = r["path"];
+    s.visit_count = static_cast<std::uint32_t>(path.array_size());
+    for (std::size_t v = 0; v < s.visit_count; ++v) {
+      const JsonReader visit = path.at(v);
+      static const char* const kVisitKeys[] = {"team", "edges", "winner", nullptr};
+      visit.allow_only(kVisitKeys);
+      TeamVisit tv;
+      tv.team = u32(visit["team"]);
+      const JsonReader edges = visit["edges"];
+      tv.first_bid = static_cast<std::uint32_t>(t.bids.size());
+      tv.bid_count = static_cast<std::uint32_t>(edges.array_size());
+      if (tv.bid_count == 0) edges.fail("a visited team has at least one edge");
+      TopTwoBids top;
+      for (std::size_t e = 0; e < tv.bid_count; ++e) {
+        const JsonReader edge = edges.at(e);
+        edge.array_size(3);
+        const double raw = edge.at(1).number();
+        t.bids.push_back({u32(edge.at(0)), raw, tpg::ranked_bid(raw), parse_vertex(edge.at(2))});
+        top.add(t.bids.back().ranked_bid);
+      }
+      tv.winner = static_cast<std::uint32_t>(visit["winner"].integer(0, tv.bid_count - 1));
+      tv.margin = top.margin();
+      t.visits.push_back(tv);
+    }
+    const JsonReader programs = r["programs"];
+    s.run_count = static_cast<std::uint32_t>(programs.array_size());
+    const std::span<const double> observation = t.observation(t.steps.size() - 1);
+    for (std::size_t p = 0; p < s.run_count; ++p) {
+      const JsonReader run = programs.at(p);
+      run.array_size(3);
+      ProgramRun pr{u32(run.at(0)), 0, u32(run.at(1)), static_cast<std::uint32_t>(t.reads.size()),
+                    0};
+      // A program runs once per decision, for the edges that carry it: its bid is theirs.
+      bool on_path = false;
+      const std::size_t first_bid =
+          s.visit_count ? t.visits[s.first_visit].first_bid : t.bids.size();
+      for (std::size_t b = first_bid; b < t.bids.size() && !on_path; ++b)
+        if (t.bids[b].program == pr.program) {
+          pr.raw_bid = t.bids[b].raw_bid;
+          on_path = true;
+        }
+      if (!on_path)
+        run.at(0).fail("program " + std::to_string(pr.program) +
+                       " is on no edge of the step's path");
+      const JsonReader beams = run.at(2);
+      pr.read_count = static_cast<std::uint32_t>(beams.array_size());
+      for (std::size_t b = 0; b < pr.read_count; ++b) {
+        const auto beam =
+            static_cast<std::uint16_t>(beams.at(b).integer(0, t.observation_size - 1));
+        t.reads.push_back({beam, observation[beam]});
+      }
+      t.runs.push_back(pr);
+    }
+    s.action_vertex = u32(r["action_vertex"]);
+  }
+  read_step_result(r, s);
 }
 
 }  // namespace
@@ -217,20 +351,42 @@ EpisodeTrace trace_from_json(const nlohmann::json& doc, const std::string& origi
   if (r["format"].string() != kTraceFormatName)
     r["format"].fail(std::string("expected \"") + kTraceFormatName + "\"");
   const std::int64_t version = r["version"].integer(1, INT32_MAX);
-  if (version != kTraceFormatVersion)
+  if (version != 1 && version != kTraceFormatVersion)
     r["version"].fail("version " + std::to_string(version) + " is not supported (this tool reads " +
-                      std::to_string(kTraceFormatVersion) + ")");
-  static const char* const kKeys[] = {
+                      "1 to " + std::to_string(kTraceFormatVersion) + ")");
+  static const char* const kKeysV1[] = {
       "format", "version",     "agent_hash",       "env",     "seed",
       "root",   "root_vertex", "observation_size", "outcome", "steps_taken",
       "final",  "tpg_score",   "ppo_return",       "steps",   nullptr};
-  r.allow_only(kKeys);
+  static const char* const kKeysV2[] = {
+      "format", "version",     "agent_hash",       "policy",       "env",     "seed",
+      "root",   "root_vertex", "observation_size", "action_count", "outcome", "steps_taken",
+      "final",  "tpg_score",   "ppo_return",       "steps",        nullptr};
+  r.allow_only(version == 1 ? kKeysV1 : kKeysV2);
   EpisodeTrace t;
+  if (version >= 2) {
+    const std::string policy = r["policy"].string();
+    if (policy == "ppo")
+      t.policy = TracePolicy::kPpo;
+    else if (policy != "tpg")
+      r["policy"].fail("expected \"tpg\" or \"ppo\"");
+  }
+  const bool ppo = t.policy == TracePolicy::kPpo;
   t.agent_hash = r["agent_hash"].string();
   t.config = forest::forest_config_from_json(r["env"].json(), origin + " (field 'env')");
   t.seed = r["seed"].uint64();
-  t.root = u32(r["root"]);
-  t.root_vertex = parse_vertex(r["root_vertex"]);
+  if (ppo) {
+    if (r.has("root") || r.has("root_vertex"))
+      r[r.has("root") ? "root" : "root_vertex"].fail("a PPO trace has no root");
+    t.action_count = static_cast<std::uint32_t>(r["action_count"].integer(1, 65535));
+    if (t.action_count != static_cast<std::uint32_t>(t.config.nb_actions))
+      r["action_count"].fail("must equal env.nb_actions (" + std::to_string(t.config.nb_actions) +
+                             ")");
+  } else {
+    if (r.has("action_count")) r["action_count"].fail("only a PPO trace has action_count");
+    t.root = u32(r["root"]);
+    t.root_vertex = parse_vertex(r["root_vertex"]);
+  }
   t.observation_size = static_cast<std::uint32_t>(r["observation_size"].integer(1, 65535));
   if (t.observation_size != static_cast<std::uint32_t>(t.config.n_lidar_beams))
     r["observation_size"].fail("must equal env.n_lidar_beams (" +
@@ -255,7 +411,13 @@ EpisodeTrace trace_from_json(const nlohmann::json& doc, const std::string& origi
   t.steps.reserve(n);
   t.observations.reserve(n * t.observation_size);
   t.distances.reserve(n * t.observation_size);
-  for (std::size_t i = 0; i < n; ++i) read_step(steps.at(i), t);
+  if (ppo) t.logits.reserve(n * t.action_count);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (version == 1)
+      read_step_v1(steps.at(i), t);
+    else
+      read_step_v2(steps.at(i), t);
+  }
   return t;
 }
 

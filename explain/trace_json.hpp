@@ -11,7 +11,8 @@
 namespace tpgx::explain {
 
 inline constexpr const char* kTraceFormatName = "tpg-explain-trace";
-inline constexpr int kTraceFormatVersion = 1;
+// Version 2 is written; versions 1 and 2 are read (docs/trace-format.md).
+inline constexpr int kTraceFormatVersion = 2;
 
 // The document (keys in schema order).
 nlohmann::ordered_json trace_to_json(const EpisodeTrace& trace);

@@ -1,7 +1,8 @@
 # The explain layer's tests (docs/explain.md). test_explain_cli runs the built tpg-explain;
 # test_explain_long carries the label "long".
 tpgx_add_test(test_explain
-  SOURCES test_trace.cpp test_attribution.cpp test_stats.cpp
+  SOURCES test_trace.cpp test_attribution.cpp test_stats.cpp test_formula.cpp
+          test_ppo_attribution.cpp
   LIBS tpgx_explain)
 tpgx_add_test(test_explain_cli SOURCES test_explain_cli.cpp LIBS tpgx_explain)
 add_dependencies(test_explain_cli tpg-explain)

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <filesystem>
 #include <numeric>
 
 #include "core/util/json_config.hpp"
@@ -140,6 +142,64 @@ TEST(Attribution, ExactShapleyIsEfficientAndMatchesTheDefinition) {
       if (b.value == kBeamBaseline) {
         EXPECT_EQ(b.shapley, 0);
       }
+  });
+}
+
+// The memoised coalition values are path_margin's, bit for bit, for random coalitions (random
+// agents and the GEGELATI fixture agents), so attribute() computes what it always did.
+TEST(Attribution, CoalitionMarginIsPathMarginBitForBit) {
+  Rng rng(11);
+  const auto check = [&](StepProbe& probe, const EpisodeTrace& t, std::size_t i) {
+    std::vector<std::uint16_t> players;
+    for (auto b : probe.read_beams())
+      if (t.observation(i)[b] != kBeamBaseline) players.push_back(b);
+    CoalitionMargin v(probe, players);
+    for (int trial = 0; trial < 40; ++trial) {
+      std::vector<char> on(players.size());
+      std::vector<double> x = probe.observation();
+      for (std::size_t k = 0; k < players.size(); ++k) {
+        on[k] = static_cast<char>(rng.chance(0.5));
+        if (!on[k]) x[players[k]] = kBeamBaseline;
+      }
+      const double fast = v(on), reference = probe.path_margin(x.data());
+      ASSERT_TRUE(std::bit_cast<std::uint64_t>(fast) == std::bit_cast<std::uint64_t>(reference))
+          << "step " << i << " trial " << trial << ": " << fast << " vs " << reference;
+    }
+  };
+  for_each_step(1, 40, 60, check, true);
+  if (!std::filesystem::exists(tpgx::testing::gegelati_fixture_dir() / "gegelati_full.dot")) return;
+  for (const char* name : {"gegelati_best.dot", "gegelati_full.dot"}) {
+    const tpg::Agent agent = fixture_agent(name);
+    const tpg::CompiledAgent compiled = tpg::compile_agent(agent);
+    const EpisodeTrace t = trace_episode(agent, study_forest(), 2, 0);
+    for (std::size_t i = 0; i < t.steps.size(); i += 11) {
+      StepProbe probe(compiled, t, i);
+      check(probe, t, i);
+    }
+  }
+}
+
+// The sweep that searches thresholds decides as the engine does, for any value of the beam.
+TEST(Attribution, BeamSweepDecidesAsTheEngine) {
+  Rng rng(13);
+  const double specials[] = {0.0, -0.0, 1.0, NAN, INFINITY, -INFINITY, 1e300, -2.0};
+  for_each_step(1, 72, 80, [&](StepProbe& probe, const EpisodeTrace&, std::size_t i) {
+    BeamSweep sweep(probe);
+    std::vector<double> x = probe.observation();
+    for (std::uint16_t beam : probe.read_beams()) {
+      sweep.select(beam);
+      for (int trial = 0; trial < 12; ++trial) {
+        const double v = trial < 8 ? rng.uniform01() : specials[rng.below(std::size(specials))];
+        x[beam] = v;
+        const tpg::Decision engine = probe.decide(x.data());
+        const tpg::Decision fast = sweep.decide(v);
+        ASSERT_EQ(fast.action_id, engine.action_id)
+            << "step " << i << " beam " << beam << " = " << v;
+        ASSERT_EQ(fast.action_vertex, engine.action_vertex);
+        ASSERT_EQ(fast.path_length, engine.path_length);
+      }
+      x[beam] = probe.observation()[beam];
+    }
   });
 }
 

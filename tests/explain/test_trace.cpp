@@ -220,14 +220,17 @@ TEST(TraceJson, BadFilesFailWithTheField) {
   d["format"] = "something-else";
   expect_error(d, "'format'");
   d = good;
-  d["version"] = 2;
+  d["version"] = 3;
   expect_error(d, "'version'");
+  d = good;
+  d["policy"] = "dqn";
+  expect_error(d, "'policy'");
   d = good;
   d.erase("seed");
   expect_error(d, "'seed': missing");
   d = good;
-  d["steps"][0]["observation"].erase(0);
-  expect_error(d, "'steps[0].observation'");
+  d["steps"][0]["distances"].erase(0);
+  expect_error(d, "'steps[0].distances'");
   d = good;
   d["steps"][0]["path"][0]["winner"] = 99;
   expect_error(d, "'steps[0].path[0].winner'");
@@ -235,8 +238,11 @@ TEST(TraceJson, BadFilesFailWithTheField) {
   d["steps"][0]["path"][0]["edges"][0][1] = "big";
   expect_error(d, "'steps[0].path[0].edges[0][1]'");
   d = good;
-  d["steps"][0]["path"][0]["edges"][0][3] = "X1";
-  expect_error(d, "'steps[0].path[0].edges[0][3]'");
+  d["steps"][0]["path"][0]["edges"][0][2] = "X1";
+  expect_error(d, "'steps[0].path[0].edges[0][2]'");
+  d = good;
+  d["steps"][0]["programs"][0][0] = 9999;  // a run on no edge of the path
+  expect_error(d, "'steps[0].programs[0][0]'");
   d = good;
   d["steps"][0]["surprise"] = 1;
   expect_error(d, "'steps[0].surprise': unknown key");
@@ -247,6 +253,36 @@ TEST(TraceJson, BadFilesFailWithTheField) {
   d["env"]["sim_step"] = "fast";
   expect_error(d, "sim_step");
   expect_error(nlohmann::json::array(), "a trace is a JSON object");
+}
+
+// Version 1 files (every field spelled out) still read, into the same trace that version 2
+// writes and reads back.
+TEST(TraceJson, ReadsVersion1) {
+  const nlohmann::json v1 = load_json_file(std::filesystem::path(TPGX_SOURCE_DIR) /
+                                           "fuzz/corpus/trace_json/four_steps.json");
+  ASSERT_EQ(v1["version"], 1);
+  const EpisodeTrace t = trace_from_json(v1, "v1.json");
+  EXPECT_EQ(t.steps.size(), v1["steps"].size());
+  for (std::size_t k = 0; k < t.steps.size(); ++k)
+    for (std::size_t b = 0; b < t.observation_size; ++b)
+      EXPECT_EQ(t.observation(k)[b], v1["steps"][k]["observation"][b].get<double>());
+  const std::string v2 = trace_file_text(t);
+  EXPECT_NE(v2.find("\"version\":2"), std::string::npos);
+  const EpisodeTrace back = trace_from_json(parse_json_text(v2, "v2"), "v2.json");
+  EXPECT_FALSE(first_difference(t, back).has_value()) << first_difference(t, back)->describe();
+}
+
+// Version 2 leaves out what it derives: no observation, no ranked bids, no margins.
+TEST(TraceJson, Version2DerivesWhatItLeavesOut) {
+  const EpisodeTrace t = trace_episode(random_agent(6), study_forest(), 1, 0);
+  const nlohmann::json doc = parse_json_text(trace_file_text(t), "t");
+  EXPECT_EQ(doc["version"], 2);
+  EXPECT_EQ(doc["policy"], "tpg");
+  EXPECT_FALSE(doc["steps"][0].contains("observation"));
+  EXPECT_FALSE(doc["steps"][0]["path"][0].contains("margin"));
+  EXPECT_EQ(doc["steps"][0]["path"][0]["edges"][0].size(), 3u);
+  const EpisodeTrace back = trace_from_json(doc, "t");
+  EXPECT_FALSE(first_difference(t, back).has_value()) << first_difference(t, back)->describe();
 }
 
 TEST(TraceJson, MissingOrMalformedFileIsAConfigError) {

@@ -1,0 +1,29 @@
+#include "explain/input_names.hpp"
+
+#include <cmath>
+
+namespace tpgx::explain {
+
+std::string InputNames::name(std::size_t input) const { return prefix + std::to_string(input); }
+
+std::string InputNames::label(std::size_t input) const {
+  if (input >= directions.size()) return name(input);
+  return name(input) + " (" + directions[input] + ")";
+}
+
+InputNames lidar_input_names(std::size_t beams) {
+  static const char* const kCompass[] = {"right", "fwd-right", "fwd",  "fwd-left",
+                                         "left",  "back-left", "back", "back-right"};
+  InputNames names;
+  names.prefix = "b";
+  for (std::size_t i = 0; i < beams; ++i) {
+    // Eighths of a turn, in integers so that beams on the axes land exactly on them.
+    const std::size_t sector = (16 * i + beams) / (2 * beams) % 8;
+    names.directions.emplace_back(kCompass[sector]);
+  }
+  return names;
+}
+
+InputNames generic_input_names() { return InputNames{}; }
+
+}  // namespace tpgx::explain
