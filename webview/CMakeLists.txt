@@ -15,6 +15,7 @@ add_custom_command(
   VERBATIM)
 
 add_library(tpgx_webview STATIC
+  base64.cpp
   report_data.cpp
   report_page.cpp
   report.cpp
@@ -23,3 +24,6 @@ add_library(tpgx_webview STATIC
 target_include_directories(tpgx_webview PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tpgx_webview
   PUBLIC tpgx_explain tpgx_render tpgx_tpg tpgx_forest tpgx_util nlohmann_json::nlohmann_json)
+# base64.cpp: the packed arrays of the embedded data (OpenSSL's encoder, as core/util's SHA-256).
+find_package(OpenSSL REQUIRED)
+target_link_libraries(tpgx_webview PRIVATE OpenSSL::Crypto)

@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "core/forest/config.hpp"
+#include "core/ppo/model.hpp"
 #include "core/tpg/agent.hpp"
+#include "core/util/csv.hpp"
 #include "explain/stats.hpp"
 
 namespace tpgx::webview {
@@ -26,6 +28,12 @@ struct ReportOptions {
   // this many evenly spaced ones (the page says so for the others).
   std::size_t explained_steps_cap = 1200;
   std::string agent_origin;  // the agent's file, shown in the summary
+  // report --compare: what this PPO model would do at each step of the TPG agent's episode, and
+  // why (Integrated Gradients at every step, sampled Shapley values at `ppo_shapley_steps`
+  // steps: the fragile ones and evenly spaced ones).
+  const ppo::PpoModel* compare = nullptr;
+  std::string compare_origin;
+  std::size_t ppo_shapley_steps = 100;
 };
 
 // The report's files, in writing order (name relative to the directory, content).
@@ -41,8 +49,20 @@ struct ReportFiles {
 ReportFiles build_report(const tpg::Agent& agent, const forest::ForestConfig& config,
                          const ReportOptions& options);
 
-// build_report written to `dir` through write_directory_atomic (a reader never sees half a
-// report). Returns the files written.
+// The report of a PPO model's episode (no graph: a network has no teams): its actions, logit
+// margins, Integrated Gradients at every step and Shapley values at `ppo_shapley_steps` steps.
+ReportFiles build_ppo_report(const ppo::PpoModel& model, const forest::ForestConfig& config,
+                             const ReportOptions& options);
+
+// The report of an agent's decisions on recorded observations of any environment (one step per
+// row): graph, bids, formulas, attribution and answers; no trajectory, LiDAR fan or usage
+// statistics (they need the simulator), which the page says.
+ReportFiles build_observation_report(const tpg::Agent& agent, const ObservationTable& table,
+                                     const ReportOptions& options);
+
+// Writes `report` to `dir` through write_directory_atomic (a reader never sees half a report).
+void write_report_files(const ReportFiles& report, const std::filesystem::path& dir);
+// build_report written to `dir`. Returns the files written.
 ReportFiles write_report(const tpg::Agent& agent, const forest::ForestConfig& config,
                          const ReportOptions& options, const std::filesystem::path& dir);
 

@@ -4,17 +4,24 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <map>
+#include <set>
 #include <string>
 
 #include "core/forest/config.hpp"
 #include "core/tpg/gegelati_dot.hpp"
 #include "core/util/atomic_file.hpp"
+#include "core/util/csv.hpp"
 #include "core/util/json_config.hpp"
+#include "explain/episode.hpp"
 #include "explain/json_values.hpp"
+#include "explain/ppo_trace.hpp"
 #include "explain/synthetic_agent.hpp"
 #include "explain/trace.hpp"
 #include "tests/common/fixtures.hpp"
+#include "webview/base64.hpp"
 #include "webview/report.hpp"
 #include "webview/report_data.hpp"
 #include "webview/report_page.hpp"
@@ -46,12 +53,6 @@ const std::string& file_of(const webview::ReportFiles& report, const std::string
   throw std::runtime_error("no file " + name);
 }
 
-// A trace value (number, or "nan" / "inf" / "-inf") against the double it was made from.
-bool same_double(const json& value, double expected) {
-  if (std::isnan(expected)) return value == "nan";
-  return value == explain::json_double<json>(expected);
-}
-
 TEST(ScriptSafeJson, NoStringCanCloseTheElement) {
   nlohmann::ordered_json data = {{"label", kHostile}, {"more", "a & b <!-- c --> \xff"}};
   const std::string text = webview::script_safe_json(data);
@@ -81,36 +82,82 @@ TEST(ExplainedSteps, EveryStepUpToTheCapElseFragileAndEvenlySpacedOnes) {
   EXPECT_TRUE(webview::explained_steps(3, {}, 0).empty());
 }
 
-// Every bid, margin and read value of the page's data equals the trace's double.
+std::vector<double> unpacked_doubles(const json& text) {
+  const std::string bytes = base64_decode(text.get<std::string>());
+  std::vector<double> out(bytes.size() / sizeof(double));
+  std::memcpy(out.data(), bytes.data(), out.size() * sizeof(double));
+  return out;
+}
+
+bool same_bits(double a, double b) {
+  return std::isnan(a) ? std::isnan(b) : a == b && std::signbit(a) == std::signbit(b);
+}
+
+template <class T>
+std::vector<T> unpacked(const json& text) {
+  const std::string bytes = base64_decode(text.get<std::string>());
+  std::vector<T> out(bytes.size() / sizeof(T));
+  std::memcpy(out.data(), bytes.data(), out.size() * sizeof(T));
+  return out;
+}
+
+// Every bid and read value of the page's data, decoded as report.js decodes it, is the trace's
+// double, bit for bit; the paths, the edges of each team and the read beams are the trace's.
 void expect_data_matches_trace(const json& data, const explain::EpisodeTrace& trace) {
-  ASSERT_EQ(data["steps"].size(), trace.steps.size());
+  const json& steps = data["steps"];
+  ASSERT_EQ(steps["count"], trace.steps.size());
+  const std::vector<double> values = unpacked_doubles(steps["bid_values"]);
+  std::vector<std::uint32_t> index;
+  if (steps["bid_index_bytes"] == 2) {
+    for (std::uint16_t i : unpacked<std::uint16_t>(steps["bid_index"])) index.push_back(i);
+  } else {
+    index = unpacked<std::uint32_t>(steps["bid_index"]);
+  }
+  const std::string ones = base64_decode(steps["read_ones"].get<std::string>());
+  const std::vector<double> reads = unpacked_doubles(steps["reads"]);
+  std::size_t next_index = 0, read = 0, value = 0;
   for (std::size_t k = 0; k < trace.steps.size(); ++k) {
-    const json& step = data["steps"][k];
-    ASSERT_EQ(step[2], trace.steps[k].action_id) << "step " << k;
-    ASSERT_EQ(step[3], trace.steps[k].action_vertex) << "step " << k;
+    ASSERT_EQ(steps["vertex"][k], trace.steps[k].action_vertex) << "step " << k;
     const auto path = trace.path(k);
-    ASSERT_EQ(step[4].size(), path.size()) << "step " << k;
+    const json& page_path = steps["paths"][k];
+    ASSERT_EQ(page_path.size(), 2 * path.size()) << "step " << k;
+    std::set<std::uint16_t> beams;
+    std::map<std::uint32_t, double> bid_of;
     for (std::size_t v = 0; v < path.size(); ++v) {
-      const json& visit = step[4][v];
-      ASSERT_EQ(visit[0], path[v].team);
-      ASSERT_EQ(visit[1], path[v].winner);
-      ASSERT_TRUE(same_double(visit[2], path[v].margin)) << "step " << k << " visit " << v;
-      const auto edges = trace.edges(path[v]);
-      ASSERT_EQ(visit[3].size(), edges.size());
-      for (std::size_t e = 0; e < edges.size(); ++e) {
-        ASSERT_EQ(visit[3][e][0], edges[e].program);
-        ASSERT_TRUE(same_double(visit[3][e][1], edges[e].raw_bid)) << "step " << k << " edge " << e;
-        ASSERT_TRUE(same_double(visit[3][e][2], edges[e].ranked_bid))
-            << "step " << k << " edge " << e;
+      ASSERT_EQ(page_path[2 * v], path[v].team);
+      ASSERT_EQ(page_path[2 * v + 1], path[v].winner);
+      const json& edges = data["teams"][std::to_string(path[v].team)];
+      const auto trace_edges = trace.edges(path[v]);
+      ASSERT_EQ(edges.size(), trace_edges.size());
+      for (std::size_t e = 0; e < trace_edges.size(); ++e) {
+        ASSERT_EQ(edges[e][0], trace_edges[e].program);
+        ASSERT_EQ(edges[e][1], explain::vertex_name(trace_edges[e].destination));
+        const json& program = data["programs"][std::to_string(trace_edges[e].program)];
+        double bid = 0;
+        if (!program[3].is_null()) {
+          bid = explain::JsonReader(program[3], "constant").number();
+        } else if (bid_of.count(trace_edges[e].program)) {
+          bid = bid_of[trace_edges[e].program];
+        } else {
+          ASSERT_LT(next_index, index.size());
+          ASSERT_LT(index[next_index], values.size());
+          bid = bid_of[trace_edges[e].program] = values[index[next_index++]];
+        }
+        ASSERT_TRUE(same_bits(bid, trace_edges[e].raw_bid)) << "step " << k << " edge " << e;
+        for (std::uint16_t b : program[1]) beams.insert(b);
       }
     }
-    const auto beams = trace.read_beams(k);
-    ASSERT_EQ(step[6].size(), beams.size());
-    for (std::size_t b = 0; b < beams.size(); ++b) {
-      ASSERT_EQ(step[6][b][0], beams[b]);
-      ASSERT_TRUE(same_double(step[6][b][1], trace.observation(k)[beams[b]]));
+    const auto trace_beams = trace.read_beams(k);
+    ASSERT_EQ(std::vector<std::uint16_t>(beams.begin(), beams.end()), trace_beams) << "step " << k;
+    for (std::uint16_t b : trace_beams) {
+      const bool one = (static_cast<unsigned char>(ones[read / 8]) >> (read % 8)) & 1;
+      ++read;
+      const double page = one ? 1.0 : reads.at(value++);
+      ASSERT_TRUE(same_bits(page, trace.observation(k)[b])) << "step " << k << " beam " << b;
     }
   }
+  EXPECT_EQ(next_index, index.size());
+  EXPECT_EQ(value, reads.size());
 }
 
 TEST(BuildReport, DataEqualsTheTraceOfTheCautiousAgent) {
@@ -130,11 +177,18 @@ TEST(BuildReport, DataEqualsTheTraceOfTheCautiousAgent) {
   EXPECT_EQ(data["summary"]["seed"], 3);
   EXPECT_EQ(data["summary"]["outcome"], forest::outcome_name(trace.outcome));
   expect_data_matches_trace(data, trace);
+  EXPECT_EQ(data["version"], 2);
+  EXPECT_EQ(data["kind"], "tpg");
   EXPECT_EQ(data["stats"]["episodes"], 1);  // default: the episode's own seed
   EXPECT_EQ(data["attribution"]["steps"].size(), report.explained_steps);
+  EXPECT_EQ(data["answers"].size(), report.explained_steps);
   EXPECT_LE(report.explained_steps, 9u);
   EXPECT_GT(report.explained_steps, 0u);
-  EXPECT_EQ(data["graph_svg"].get<std::string>().rfind("<svg", 0), 0u);
+  EXPECT_EQ(data["graph"]["default"].get<std::string>().rfind("<svg", 0), 0u);
+  EXPECT_EQ(data["graph"]["whole"].get<std::string>().rfind("<svg", 0), 0u);
+  EXPECT_LE(data["graph"]["default_teams"], data["graph"]["whole_teams"]);
+  EXPECT_TRUE(data["importance"]["svg"].is_string());
+  EXPECT_TRUE(data["ppo"].is_null());
   EXPECT_EQ(file_of(report, "trajectory.png").substr(1, 3), "PNG");
   EXPECT_EQ(data["image"]["width"].get<int>() > 0, true);
 }
@@ -165,7 +219,8 @@ TEST(WriteReport, WritesTheWholeDirectoryAndReplacesIt) {
   options.explained_steps_cap = 2;
   const webview::ReportFiles report =
       webview::write_report(explain::make_random_agent(3), static50(), options, dir);
-  for (const char* name : {"index.html", "report.js", "report.css", "graph.svg", "trajectory.png"})
+  for (const char* name : {"index.html", "report.js", "report.css", "graph.svg", "graph-whole.svg",
+                           "importance.svg", "trajectory.png"})
     EXPECT_TRUE(std::filesystem::exists(dir / name)) << name;
   EXPECT_FALSE(std::filesystem::exists(dir / "stale.txt"));
   EXPECT_EQ(read_file(dir / "report.js"), webview::embedded_asset("report.js"));
@@ -192,6 +247,88 @@ TEST(BuildReport, GegelatiFixtureAgent) {
   const explain::EpisodeTrace trace = explain::trace_episode(agent, static50(), 1, 0);
   expect_data_matches_trace(embedded_data(file_of(report, "index.html")), trace);
   EXPECT_LT(report.bytes(), 10u << 20);
+}
+
+// Every answer paragraph is the one explain/ writes for that step.
+TEST(BuildReport, AnswersAreExplainsParagraphs) {
+  const tpg::Agent agent = explain::make_random_agent(11);
+  webview::ReportOptions options;
+  options.seed = 2;
+  options.explained_steps_cap = 6;
+  const webview::ReportFiles report = webview::build_report(agent, static50(), options);
+  const json data = embedded_data(file_of(report, "index.html"));
+  const explain::EpisodeTrace trace = explain::trace_episode(agent, static50(), 2, 0);
+  ASSERT_GT(data["answers"].size(), 0u);
+  for (const json& a : data["answers"]) {
+    const std::size_t k = a[0];
+    const explain::StepExplanation e = explain::explain_step(&agent, trace, k);
+    EXPECT_EQ(a[1], explain::answer_decision(trace, e, explain::trace_input_names(trace)).text);
+  }
+}
+
+// The GEGELATI fixture agent on its own recorded observations (its environment is not the
+// forest): one step per row, the engine's decisions, no trajectory or LiDAR, said so.
+TEST(BuildObservationReport, GegelatiFixtureRows) {
+  TPGX_REQUIRE_GEGELATI_FIXTURES();
+  const auto dir = tpgx::testing::gegelati_fixture_dir();
+  const tpg::Agent agent = tpg::import_gegelati_dot(dir / "gegelati_best.dot");
+  const ObservationTable table = read_observation_csv(dir / "observations.csv");
+  webview::ReportOptions options;
+  options.explained_steps_cap = 20;
+  const webview::ReportFiles report = webview::build_observation_report(agent, table, options);
+  const json data = embedded_data(file_of(report, "index.html"));
+  EXPECT_EQ(data["source"], "observations");
+  EXPECT_TRUE(data["image"].is_null());
+  EXPECT_TRUE(data["lidar"].is_null());
+  EXPECT_TRUE(data["stats"].is_null());
+  ASSERT_FALSE(data["notes"].empty());
+  EXPECT_NE(data["notes"][0].get<std::string>().find("left out"), std::string::npos);
+  const auto expected = tpgx::testing::read_csv_rows(dir / "expected_best.csv");
+  ASSERT_EQ(data["steps"]["count"], expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    const std::uint32_t vertex = data["steps"]["vertex"][i];
+    EXPECT_EQ(std::to_string(agent.actions[vertex].id), expected[i][2]) << "row " << i;
+  }
+  expect_data_matches_trace(data, explain::trace_observations(agent, table));
+  EXPECT_FALSE(data["answers"].empty());
+  for (const auto& [name, content] : report.files) EXPECT_NE(name, "trajectory.png");
+}
+
+// A PPO model's episode, and a TPG episode with a PPO model beside it.
+TEST(BuildReport, PpoEpisodeAndComparison) {
+  ppo::PpoConfig config;
+  const forest::ForestConfig env = static50();
+  const ppo::PpoModel model(config, env, 5);  // untrained: a short episode
+  webview::ReportOptions options;
+  options.seed = 4;
+  options.ppo_shapley_steps = 3;
+  const webview::ReportFiles ppo_report = webview::build_ppo_report(model, env, options);
+  const json ppo_data = embedded_data(file_of(ppo_report, "index.html"));
+  const explain::EpisodeTrace ppo_trace = explain::trace_ppo_episode(model, env, 4);
+  EXPECT_EQ(ppo_data["kind"], "ppo");
+  EXPECT_TRUE(ppo_data["graph"].is_null());
+  ASSERT_EQ(ppo_data["ppo"]["actions"].size(), ppo_trace.steps.size());
+  for (std::size_t k = 0; k < ppo_trace.steps.size(); ++k)
+    EXPECT_EQ(ppo_data["ppo"]["actions"][k], ppo_trace.steps[k].action_id);
+  EXPECT_EQ(ppo_data["ppo"]["answers"].size(), ppo_trace.steps.size());
+
+  const tpg::Agent agent = explain::make_cautious_agent();
+  options.compare = &model;
+  options.compare_origin = "model.json";
+  options.explained_steps_cap = 3;
+  const webview::ReportFiles report = webview::build_report(agent, env, options);
+  const json data = embedded_data(file_of(report, "index.html"));
+  const explain::EpisodeTrace trace = explain::trace_episode(agent, env, 4, 0);
+  ASSERT_TRUE(data["ppo"]["compare"]);
+  ASSERT_EQ(data["ppo"]["actions"].size(), trace.steps.size());
+  explain::PpoPolicyProbe probe(model);
+  std::size_t agree = 0;
+  for (std::size_t k = 0; k < trace.steps.size(); ++k) {
+    const int action = probe.greedy_action(trace.observation(k).data());
+    EXPECT_EQ(data["ppo"]["actions"][k], action) << "step " << k;
+    agree += action == trace.steps[k].action_id;
+  }
+  EXPECT_EQ(data["ppo"]["agree"], agree);
 }
 
 }  // namespace

@@ -1,15 +1,15 @@
 // The report page: reads the JSON embedded in index.html (webview/report_data.cpp writes it,
-// docs/report.md describes it) and shows one decision at a time. Every string from the data is
-// inserted with textContent, never as markup. No third-party code, no network.
+// docs/report.md describes it, version 2) and shows one decision at a time, the answer first.
+// Every string from the data is inserted with textContent, never as markup. No third-party
+// code, no network.
 'use strict';
 
 (function () {
   const scriptStart = performance.now();
   const data = JSON.parse(document.getElementById('data').textContent);
-  const steps = data.steps;
-  // Fields of a step record: [x, y, action_id, action_vertex, path, distances, reads, tpg_score, time]
-  const X = 0, Y = 1, ACTION = 2, VERTEX = 3, PATH = 4, DISTANCES = 5, READS = 6, TIME = 8;
   const byId = (id) => document.getElementById(id);
+  const isTpg = data.kind === 'tpg';
+  const fromEpisode = data.source === 'episode';
 
   // ---- values and elements ------------------------------------------------------------------
 
@@ -17,6 +17,26 @@
   function num(v) {
     if (typeof v !== 'string') return v;
     return v === 'inf' ? Infinity : v === '-inf' ? -Infinity : NaN;
+  }
+
+  // Base64 of little-endian float64 / float32 values, or bytes (report_data.cpp packs them).
+  function unpackBytes(text) {
+    const raw = atob(text || '');
+    const bytes = new Uint8Array(raw.length);
+    for (let i = 0; i < raw.length; ++i) bytes[i] = raw.charCodeAt(i);
+    return bytes;
+  }
+  function unpackDoubles(text) {
+    const bytes = unpackBytes(text), view = new DataView(bytes.buffer);
+    const out = new Float64Array(bytes.length / 8);
+    for (let i = 0; i < out.length; ++i) out[i] = view.getFloat64(8 * i, true);
+    return out;
+  }
+  function unpackFloats(text) {
+    const bytes = unpackBytes(text), view = new DataView(bytes.buffer);
+    const out = new Float32Array(bytes.length / 4);
+    for (let i = 0; i < out.length; ++i) out[i] = view.getFloat32(4 * i, true);
+    return out;
   }
 
   // Display form of a double: integers as they are, others with 6 significant digits.
@@ -28,6 +48,7 @@
     if (Number.isInteger(v) && Math.abs(v) < 1e15) return String(v);
     return String(Number(v.toPrecision(6)));
   }
+  const short = (v) => (Number.isFinite(v) ? String(Number(v.toPrecision(3))) : fmt(v));
 
   function el(tag, text, className) {
     const e = document.createElement(tag);
@@ -49,65 +70,208 @@
     return tr;
   }
 
-  function replaceRows(tbody, rows) {
-    tbody.replaceChildren(...rows);
-  }
-
   function addTerm(dl, term, value) {
     dl.appendChild(el('dt', term));
     dl.appendChild(el('dd', value));
   }
 
+  function hide(id, why) {
+    const section = byId(id);
+    section.replaceChildren(el('h2', section.querySelector('h2') ? section.querySelector('h2').textContent : ''),
+      el('p', why, 'missing'));
+    section.classList.add('left-out');
+  }
+
+  const names = data.names;
+  const inputLabel = (i) => names.prefix + i + (names.directions.length ? ' (' + names.directions[i] + ')' : '');
+
   const actionLabel = (vertex) => {
     const a = data.actions[vertex];
-    return a ? a[1] + ' (action ' + a[0] + ')' : 'A' + vertex;
+    if (!a) return 'A' + vertex;
+    return a[1] ? a[1] + ' (action ' + a[0] + ')' : 'action ' + a[0];
+  };
+  const actionIdLabel = (id) => {
+    for (const a of data.actions) if (a[0] === id) return a[1] ? a[1] + ' (action ' + id + ')' : 'action ' + id;
+    return 'action ' + id;
   };
   const destinationText = (name) =>
     name.startsWith('A') ? name + ' · ' + actionLabel(Number(name.slice(1))) : name;
 
-  // ---- summary ------------------------------------------------------------------------------
+  // ---- the steps, decoded on demand -----------------------------------------------------------
+
+  const columns = data.steps;
+  const stepCount = columns.count;
+  const teams = data.teams || {};
+  const programs = data.programs || {};
+  const distanceBytes = fromEpisode ? unpackBytes(columns.distances) : new Uint8Array(0);
+  const beamCount = data.lidar ? data.lidar.beams : names.directions.length;
+  // Bids (report_data.cpp): a dictionary of distinct (program, bid) values, and per step, for the
+  // first edge of each program that reads a beam, an index into it; programs that read no beam
+  // bid the constant of the programs table.
+  const bidValues = isTpg ? unpackDoubles(columns.bid_values) : new Float64Array(0);
+  const bidIndex = (() => {
+    if (!isTpg) return [];
+    const bytes = unpackBytes(columns.bid_index), view = new DataView(bytes.buffer);
+    const width = columns.bid_index_bytes, out = new Uint32Array(bytes.length / width);
+    for (let i = 0; i < out.length; ++i) out[i] = width === 2 ? view.getUint16(2 * i, true) : view.getUint32(4 * i, true);
+    return out;
+  })();
+  const readOnes = isTpg ? unpackBytes(columns.read_ones) : new Uint8Array(0);
+  const readValues = isTpg ? unpackDoubles(columns.reads) : new Float64Array(0);
+  const isOne = (i) => (readOnes[i >> 3] >> (i & 7)) & 1;
+  const constantBid = (program) => programs[program][3];
+
+  // The read beams of a decision: the union of the read sets of every program of every visited
+  // team's edges (a program runs for each edge that carries it), ascending.
+  function readBeamsOf(path) {
+    const set = new Set();
+    for (let v = 0; v < path.length; v += 2)
+      for (const [program] of teams[path[v]]) for (const b of programs[program][1]) set.add(b);
+    return [...set].sort((a, b) => a - b);
+  }
+
+  // Where each step starts in the packed arrays: bid indices, read beams, read values not 1.0.
+  const indexStart = new Array(stepCount + 1).fill(0), readStart = new Array(stepCount + 1).fill(0);
+  const valueStart = new Array(stepCount + 1).fill(0);
+  if (isTpg) {
+    for (let k = 0; k < stepCount; ++k) {
+      const path = columns.paths[k];
+      const seen = new Set();
+      for (let v = 0; v < path.length; v += 2)
+        for (const [program] of teams[path[v]])
+          if (constantBid(program) === null) seen.add(program);
+      indexStart[k + 1] = indexStart[k] + seen.size;
+      const beams = readBeamsOf(path).length;
+      readStart[k + 1] = readStart[k] + beams;
+      let ones = 0;
+      for (let i = readStart[k]; i < readStart[k + 1]; ++i) ones += isOne(i);
+      valueStart[k + 1] = valueStart[k] + beams - ones;
+    }
+  }
+
+  // The margin between the winner's ranked bid and the runner-up's, as explain/ computes it.
+  function marginOf(ranked) {
+    let best = -Infinity, second = -Infinity;
+    for (const r of ranked) {
+      if (r >= best) { second = best; best = r; } else if (r > second) second = r;
+    }
+    return ranked.length < 2 ? Infinity : best === second ? 0 : best - second;
+  }
+
+  const stepCache = new Map();
+  function step(k) {
+    if (stepCache.has(k)) return stepCache.get(k);
+    const s = { vertex: columns.vertex[k], path: [], reads: [] };
+    if (fromEpisode) {
+      s.x = columns.x[k];
+      s.y = columns.y[k];
+      s.time = columns.time[k];
+      const range = num(data.lidar.range);
+      s.distances = Array.from(distanceBytes.subarray(k * beamCount, (k + 1) * beamCount), (b) => b / 255 * range);
+    }
+    if (isTpg) {
+      const path = columns.paths[k];
+      const bidOf = new Map();
+      let next = indexStart[k];
+      for (let v = 0; v < path.length; v += 2) {
+        const edges = teams[path[v]].map(([program, destination]) => {
+          let raw;
+          if (constantBid(program) !== null) raw = num(constantBid(program));
+          else if (bidOf.has(program)) raw = bidOf.get(program);
+          else { raw = bidValues[bidIndex[next++]]; bidOf.set(program, raw); }
+          return { program, raw, ranked: Number.isNaN(raw) ? -Infinity : raw, destination };
+        });
+        s.path.push({ team: path[v], winner: path[v + 1], edges, margin: marginOf(edges.map((e) => e.ranked)) });
+      }
+      let value = valueStart[k];
+      s.reads = readBeamsOf(path).map((b, i) => [b, isOne(readStart[k] + i) ? 1 : readValues[value++]]);
+    }
+    stepCache.set(k, s);
+    return s;
+  }
+
+  // ---- formulas: exact text in the data, constants rounded on screen ------------------------
+
+  const tokenPattern = /[A-Za-z_][A-Za-z_0-9]*|-?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?|\s+|./g;
+  function formulaElement(exactText, values) {
+    const code = el('code', null, 'formula');
+    for (const part of exactText.split('; ')) {
+      const line = el('span', null, 'formula-line');
+      for (const token of part.match(tokenPattern) || []) {
+        if (/^-?(?:\d|\.\d)/.test(token)) {
+          const n = el('span', String(Number(Number(token).toPrecision(4))), 'constant');
+          n.title = token;
+          line.appendChild(n);
+        } else if (token.startsWith(names.prefix) && /^\d+$/.test(token.slice(names.prefix.length))) {
+          const i = Number(token.slice(names.prefix.length));
+          const n = el('span', token, 'input');
+          n.title = inputLabel(i) + (values && values.has(i) ? ' = ' + fmt(values.get(i)) : '');
+          line.appendChild(n);
+        } else {
+          line.appendChild(document.createTextNode(token));
+        }
+      }
+      code.appendChild(line);
+    }
+    return code;
+  }
+
+  // ---- summary and notes --------------------------------------------------------------------
 
   function showSummary() {
     const s = data.summary;
-    const headline = s.outcome + ' after ' + s.steps + ' steps, seed ' + s.seed +
-      ', final y ' + fmt(num(s.final.y)) + ' m (goal at ' + fmt(num(s.goal_y)) + ' m)';
-    document.title = 'TPG report: ' + headline;
+    const who = isTpg ? 'TPG' : 'PPO';
+    let headline;
+    if (fromEpisode) {
+      headline = s.outcome + ' after ' + s.steps + ' steps, seed ' + s.seed + ', final y ' +
+        fmt(num(s.final.y)) + ' m (goal at ' + fmt(num(s.goal_y)) + ' m)';
+    } else {
+      headline = s.steps + ' recorded observations, root ' + s.root;
+    }
+    byId('title').textContent = who + ' decision report';
+    document.title = who + ' report: ' + headline;
     byId('headline').textContent = headline;
     const dl = byId('summary');
-    addTerm(dl, 'agent', s.agent_origin);
-    addTerm(dl, 'agent hash', s.agent_hash);
-    addTerm(dl, 'agent size', s.agent_size.teams + ' teams, ' + s.agent_size.programs + ' programs, ' +
+    addTerm(dl, isTpg ? 'agent' : 'PPO model', s.agent_origin);
+    addTerm(dl, isTpg ? 'agent hash' : 'model hash', s.agent_hash);
+    if (s.agent_size) addTerm(dl, 'agent size', s.agent_size.teams + ' teams, ' + s.agent_size.programs + ' programs, ' +
       s.agent_size.action_vertices + ' action vertices, ' + s.agent_size.roots + ' roots');
-    const env = s.env;
-    addTerm(dl, 'environment', env.n_trees + ' trees, ' + env.n_lidar_beams + ' beams of ' + env.lidar_range +
-      ' m, ' + (env.y_static_limit < env.y_lim.max ? 'dynamic' : 'static') + ' forest');
-    addTerm(dl, 'seed', s.seed);
-    addTerm(dl, 'root', 'index ' + s.root + ' (' + s.root_vertex + ')');
-    addTerm(dl, 'outcome', s.outcome);
-    addTerm(dl, 'goal reached', s.goal_reached ? 'yes' : 'no');
-    addTerm(dl, 'steps', s.steps);
-    addTerm(dl, 'final y', fmt(num(s.final.y)) + ' m (goal line ' + fmt(num(s.goal_y)) + ' m)');
-    addTerm(dl, 'final time', fmt(num(s.final.time)) + ' s');
-    addTerm(dl, 'TPG score', fmt(num(s.tpg_score)));
-    addTerm(dl, 'PPO return', fmt(num(s.ppo_return)));
+    if (fromEpisode) {
+      const env = s.env;
+      addTerm(dl, 'environment', env.n_trees + ' trees, ' + env.n_lidar_beams + ' beams of ' + env.lidar_range +
+        ' m, ' + (env.y_static_limit < env.y_lim.max ? 'dynamic' : 'static') + ' forest');
+      addTerm(dl, 'seed', s.seed);
+      if (isTpg) addTerm(dl, 'root', 'index ' + s.root + ' (' + s.root_vertex + ')');
+      addTerm(dl, 'outcome', s.outcome);
+      addTerm(dl, 'goal reached', s.goal_reached ? 'yes' : 'no');
+      addTerm(dl, 'steps', s.steps);
+      addTerm(dl, 'final y', fmt(num(s.final.y)) + ' m (goal line ' + fmt(num(s.goal_y)) + ' m)');
+      addTerm(dl, 'final time', fmt(num(s.final.time)) + ' s');
+      addTerm(dl, 'TPG score', fmt(num(s.tpg_score)));
+      addTerm(dl, 'PPO return', fmt(num(s.ppo_return)));
+      byId('env').textContent = JSON.stringify(s.env, null, 2);
+    } else {
+      addTerm(dl, 'rows', s.steps);
+      addTerm(dl, 'root', 'index ' + s.root + ' (' + s.root_vertex + ')');
+      byId('env').textContent = 'no environment: recorded observations';
+    }
     byId('provenance').textContent = JSON.stringify(s.provenance, null, 2);
-    byId('env').textContent = JSON.stringify(s.env, null, 2);
+    const notes = byId('notes');
+    for (const note of data.notes) notes.appendChild(el('li', note));
   }
 
   // ---- graph: import, pan and zoom, path highlight ------------------------------------------
 
   let graphSvg = null;
   let viewBox = null, fullViewBox = null;
+  let showingWhole = false;
 
-  function importGraph() {
-    const container = byId('graph');
-    const doc = new DOMParser().parseFromString(data.graph_svg, 'image/svg+xml');
+  // An SVG document from the data, cleared of anything active before it enters the page.
+  function importSvg(text) {
+    const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
     const svg = doc.documentElement;
-    if (svg.nodeName !== 'svg' || doc.getElementsByTagName('parsererror').length) {
-      container.appendChild(el('p', 'The graph picture could not be read.', 'missing'));
-      return;
-    }
-    // Graphviz writes no scripts or handlers; drop any all the same before it enters the page.
+    if (svg.nodeName !== 'svg' || doc.getElementsByTagName('parsererror').length) return null;
+    // Graphviz and render/ write no scripts or handlers; drop any all the same.
     for (const bad of svg.querySelectorAll('script, foreignObject')) bad.remove();
     for (const node of [svg, ...svg.querySelectorAll('*')]) {
       for (const attr of [...node.attributes]) {
@@ -115,14 +279,44 @@
         if (/^on/i.test(attr.name) || href) node.removeAttribute(attr.name);
       }
     }
-    graphSvg = document.importNode(svg, true);
-    const vb = graphSvg.viewBox.baseVal;
+    return document.importNode(svg, true);
+  }
+
+  function showGraph(whole) {
+    const container = byId('graph');
+    showingWhole = whole;
+    const svg = importSvg(whole ? data.graph.whole : data.graph.default);
+    container.replaceChildren();
+    graphSvg = svg;
+    if (!svg) {
+      container.appendChild(el('p', 'The graph picture could not be read.', 'missing'));
+      return;
+    }
+    const vb = svg.viewBox.baseVal;
     fullViewBox = { x: vb.x, y: vb.y, w: vb.width, h: vb.height };
-    graphSvg.removeAttribute('width');
-    graphSvg.removeAttribute('height');
-    container.appendChild(graphSvg);
+    svg.removeAttribute('width');
+    svg.removeAttribute('height');
+    container.appendChild(svg);
+    container.dataset.graph = whole ? 'whole' : 'default';
+    container.dataset.teams = String(whole ? data.graph.whole_teams : data.graph.default_teams);
+    byId('graph-kind').textContent = whole
+      ? 'The whole graph the root reaches: ' + data.graph.whole_teams + ' teams.'
+      : 'Shown: ' + data.graph.default_kind + ', ' + data.graph.default_teams + ' teams.';
+    byId('graph-toggle').textContent = whole
+      ? 'Show only what decided the episode (' + data.graph.default_teams + ' teams)'
+      : 'Show the whole graph (' + data.graph.whole_teams + ' teams)';
     resetView();
-    enablePanZoom(container);
+    if (current >= 0) highlightPath(current);
+  }
+
+  function setUpGraph() {
+    if (!data.graph) {
+      hide('graph-section', isTpg ? 'No graph.' : 'A PPO model has no graph: it is one neural network.');
+      return;
+    }
+    showGraph(false);
+    byId('graph-toggle').addEventListener('click', () => showGraph(!showingWhole));
+    enablePanZoom(byId('graph'));
   }
 
   function applyViewBox() {
@@ -130,6 +324,7 @@
   }
 
   function resetView() {
+    if (!graphSvg) return;
     viewBox = Object.assign({}, fullViewBox);
     applyViewBox();
   }
@@ -144,6 +339,7 @@
 
   function enablePanZoom(container) {
     container.addEventListener('wheel', (event) => {
+      if (!graphSvg) return;
       event.preventDefault();
       const factor = Math.exp(event.deltaY * 0.0015);
       const w = viewBox.w * factor;
@@ -155,7 +351,7 @@
     }, { passive: false });
     let drag = null;
     container.addEventListener('pointerdown', (event) => {
-      if (event.button !== 0) return;
+      if (event.button !== 0 || !graphSvg) return;
       event.preventDefault();  // no text selection while dragging
       drag = { start: svgPoint(event), box: Object.assign({}, viewBox) };
       container.setPointerCapture(event.pointerId);
@@ -181,15 +377,15 @@
   // The SVG ids of a decision's path: each visited team and its winning edge, then the action.
   function pathIds(k) {
     const ids = [];
-    for (const [team, winner] of steps[k][PATH]) ids.push('team-' + team, 'edge-' + team + '-' + winner);
-    ids.push('action-' + steps[k][VERTEX]);
+    for (const v of step(k).path) ids.push('team-' + v.team, 'edge-' + v.team + '-' + v.winner);
+    ids.push('action-' + step(k).vertex);
     return ids;
   }
 
   function highlightPath(k) {
     for (const e of highlighted) e.classList.remove('highlight');
     highlighted = [];
-    if (!graphSvg) return;
+    if (!graphSvg || !isTpg) return;
     for (const id of pathIds(k)) {
       const e = document.getElementById(id);
       if (e && graphSvg.contains(e)) {
@@ -199,30 +395,56 @@
     }
   }
 
-  // ---- bid tables ---------------------------------------------------------------------------
+  // ---- the answer ---------------------------------------------------------------------------
+
+  const answers = new Map(data.answers.map(([k, text]) => [k, text]));
+  const ppoAnswers = data.ppo ? new Map(data.ppo.answers.map(([k, text]) => [k, text])) : new Map();
+
+  function showAnswer(k) {
+    const box = byId('answer');
+    const text = isTpg ? answers.get(k) : ppoAnswers.get(k);
+    box.replaceChildren();
+    if (text) {
+      box.appendChild(el('p', text, 'answer-text'));
+    } else {
+      box.appendChild(el('p', 'No answer was precomputed for step ' + k + ' (see the attribution below).', 'missing'));
+    }
+    const ppoBox = byId('ppo-answer');
+    if (isTpg && data.ppo) {
+      ppoBox.hidden = false;
+      const same = data.ppo.actions[k] === step(k).vertexActionId;
+      ppoBox.replaceChildren(el('h3', 'PPO (' + data.ppo.origin + ') on the same observation' +
+        (same ? ': the same action' : ': another action')), el('p', ppoAnswers.get(k) || 'not computed', 'answer-text'));
+    }
+  }
+
+  // ---- bid tables with formulas ---------------------------------------------------------------
 
   function showBids(k) {
     const container = byId('bids');
-    const path = steps[k][PATH];
+    const s = step(k);
     const blocks = [];
-    if (path.length === 0) blocks.push(el('p', 'The root is an action vertex: no team bids.', 'missing'));
-    path.forEach(([team, winner, margin, edges], depth) => {
+    if (s.path.length === 0) blocks.push(el('p', 'The root is an action vertex: no team bids.', 'missing'));
+    const values = new Map(s.reads);
+    s.path.forEach(({ team, winner, margin, edges }, depth) => {
       const block = el('div', null, 'bid-team');
       block.dataset.team = team;
       const heading = el('h3', (depth + 1) + '. T' + team + ': edge ' + winner + ' wins by ');
       const marginText = el('span', fmt(margin), 'margin');
-      marginText.dataset.value = String(num(margin));
+      marginText.dataset.value = String(margin);
       heading.appendChild(marginText);
       block.appendChild(heading);
       const table = el('table', null, 'numbers bid-table');
       table.dataset.winner = winner;
       const head = table.createTHead().insertRow();
-      for (const h of ['edge', 'program', 'raw bid', 'ranked bid', 'destination']) head.appendChild(el('th', h));
+      for (const h of ['edge', 'program', 'raw bid', 'ranked bid', 'destination', 'bid as a formula']) head.appendChild(el('th', h));
       const body = table.createTBody();
-      edges.forEach(([program, raw, ranked, destination], e) => {
+      edges.forEach(({ program, raw, ranked, destination }, e) => {
         const dest = el('td', destinationText(destination));
         dest.dataset.value = destination;
-        const tr = row([el('td', e), el('td', 'P' + program), numberCell(raw), numberCell(ranked), dest]);
+        const formula = el('td', null, 'formula-cell');
+        formula.appendChild(formulaElement(programs[program][2], values));
+        const tr = row([el('td', e), el('td', 'P' + program), numberCell(raw), numberCell(ranked), dest, formula]);
         tr.cells[1].dataset.value = String(program);
         if (e === winner) tr.className = 'winner';
         body.appendChild(tr);
@@ -239,8 +461,9 @@
     const canvas = byId('lidar');
     const g = canvas.getContext('2d');
     const n = data.lidar.beams, range = num(data.lidar.range);
-    const distances = steps[k][DISTANCES];
-    const reads = new Map(steps[k][READS].map(([beam, value]) => [beam, value]));
+    const s = step(k);
+    const distances = s.distances;
+    const reads = new Map(s.reads);
     const cx = canvas.width / 2, cy = canvas.height / 2, radius = canvas.width / 2 - 22;
     g.clearRect(0, 0, canvas.width, canvas.height);
     g.strokeStyle = '#ccc';
@@ -271,20 +494,47 @@
     }
     g.fillStyle = '#222';
     g.fillRect(cx - 3, cy - 6, 6, 12);
-    const rows = steps[k][READS].map(([beam, value]) => row([el('td', beam), el('td', fmt(distances[beam])), numberCell(value)]));
-    if (rows.length === 0) rows.push(row([el('td', 'no beam read', 'missing')]));
-    replaceRows(byId('reads').tBodies[0], rows);
+    // The read values are exact; their distances are value * range.
+    const rows = s.reads.map(([beam, value]) => row([el('td', inputLabel(beam)), el('td', short(value * range)), numberCell(value)]));
+    if (rows.length === 0 && isTpg) rows.push(row([el('td', 'no beam read', 'missing')]));
+    byId('reads').tBodies[0].replaceChildren(...rows);
   }
 
   // ---- attribution and thresholds -----------------------------------------------------------
 
-  const explanations = new Map(data.attribution.steps.map((e) => [e.step, e]));
+  const explanations = new Map(isTpg ? data.attribution.steps.map((e) => [e.step, e]) : []);
   const explainedSteps = [...explanations.keys()];
 
   function crossingText(crossing, side) {
     if (!crossing) return side === 'lower' ? 'none down to 0' : 'none up to 1';
-    const [threshold, , , vertex] = crossing;
-    return (side === 'lower' ? '≤ ' : '≥ ') + fmt(threshold) + ' → ' + actionLabel(vertex);
+    return (side === 'lower' ? '≤ ' : '≥ ') + fmt(crossing[0]) + ' → ' + actionLabel(crossing[1]);
+  }
+
+  function nearestExplained(k, keys) {
+    let nearest = keys[0];
+    for (const s of keys) if (Math.abs(s - k) < Math.abs(nearest - k)) nearest = s;
+    return nearest;
+  }
+
+  function notPrecomputed(status, k, keys, what) {
+    const nearest = nearestExplained(k, keys);
+    status.appendChild(el('span', 'No precomputed ' + what + ' for step ' + k + ': this report explains ' +
+      keys.length + ' of the ' + stepCount + ' steps (the most fragile decisions and evenly ' +
+      'spaced ones; see --explain-steps). ', 'missing'));
+    if (nearest !== undefined) {
+      const jump = el('button', 'Go to step ' + nearest);
+      jump.type = 'button';
+      jump.addEventListener('click', () => setStep(nearest));
+      status.appendChild(jump);
+    }
+  }
+
+  function bar(value, largest) {
+    const b = el('span', null, 'bar ' + (value >= 0 ? 'positive' : 'negative'));
+    b.style.width = (largest > 0 ? Math.round(80 * Math.abs(value) / largest) : 0) + 'px';
+    const cell = el('td');
+    cell.appendChild(b);
+    return cell;
   }
 
   function showAttribution(k) {
@@ -293,35 +543,84 @@
     const e = explanations.get(k);
     status.replaceChildren();
     if (!e) {
-      let nearest = explainedSteps[0];
-      for (const s of explainedSteps) if (Math.abs(s - k) < Math.abs(nearest - k)) nearest = s;
-      status.appendChild(el('span', 'No precomputed attribution for step ' + k + ': this report explains ' +
-        explainedSteps.length + ' of the ' + steps.length + ' steps (the most fragile decisions and evenly ' +
-        'spaced ones; see --explain-steps). ', 'missing'));
-      if (nearest !== undefined) {
-        const jump = el('button', 'Go to step ' + nearest);
-        jump.type = 'button';
-        jump.addEventListener('click', () => setStep(nearest));
-        status.appendChild(jump);
-      }
-      replaceRows(tbody, []);
+      notPrecomputed(status, k, explainedSteps, 'attribution');
+      tbody.replaceChildren();
       return;
     }
+    const reads = step(k).reads;
+    // Shapley values come for the players only: the read beams not at the baseline (the others
+    // have exactly 0); crossings as [read beam index, side, new action vertex] with thresholds.
+    const packed = unpackDoubles(e.shapley), thresholds = unpackDoubles(e.thresholds);
+    const baseline = num(data.attribution.baseline);
+    let player = 0;
+    const shapley = reads.map(([, value]) => (value === baseline ? 0 : packed[player++]));
+    const crossings = reads.map(() => [null, null]);
+    e.crossings.forEach(([i, side, vertex], c) => { crossings[i][side] = [thresholds[c], vertex]; });
     status.textContent = (e.exact ? 'Exact Shapley values' : 'Shapley values sampled over ' + e.permutations +
-      ' permutations') + ' of v over ' + e.beams.length + ' read beams: v(observation) = ' + fmt(e.value_all) +
+      ' permutations') + ' of v over ' + reads.length + ' read beams: v(observation) = ' + fmt(e.value_all) +
       ', v(read beams at ' + fmt(data.attribution.baseline) + ') = ' + fmt(e.value_baseline) + '. Unread beams: 0.';
-    const thresholds = new Map(e.thresholds.map(([beam, lower, upper]) => [beam, [lower, upper]]));
     let largest = 0;
-    for (const b of e.beams) largest = Math.max(largest, Math.abs(num(b[2])) || 0);
-    replaceRows(tbody, e.beams.map(([beam, value, shapley]) => {
-      const bar = el('span', null, 'bar ' + (num(shapley) >= 0 ? 'positive' : 'negative'));
-      bar.style.width = (largest > 0 ? Math.round(80 * Math.abs(num(shapley)) / largest) : 0) + 'px';
-      const barCell = el('td');
-      barCell.appendChild(bar);
-      const [lower, upper] = thresholds.get(beam) || [null, null];
-      return row([el('td', beam), numberCell(value), numberCell(shapley), barCell,
-        el('td', crossingText(lower, 'lower')), el('td', crossingText(upper, 'upper'))]);
-    }));
+    for (const v of shapley) largest = Math.max(largest, Math.abs(v) || 0);
+    tbody.replaceChildren(...reads.map(([beam, value], i) => row([el('td', inputLabel(beam)), numberCell(value),
+      numberCell(shapley[i]), bar(shapley[i], largest),
+      el('td', crossingText(crossings[i][0], 'lower')), el('td', crossingText(crossings[i][1], 'upper'))])));
+  }
+
+  // ---- PPO: what the model does (or would do) and why ---------------------------------------
+
+  const ppo = data.ppo;
+  const ppoAttributed = ppo ? new Map(ppo.attributed.map((a, i) => [a[0], i])) : new Map();
+  const ppoMargins = ppo ? unpackDoubles(ppo.margins) : null;
+  const ppoIg = ppo ? unpackFloats(ppo.ig) : null;
+  const ppoShapley = ppo ? unpackFloats(ppo.shapley) : null;
+  const ppoStderr = ppo ? unpackFloats(ppo.shapley_stderr) : null;
+  // Row of each attributed step in the Shapley arrays (only some steps have them).
+  const ppoShapleyRow = new Map();
+  if (ppo) ppo.attributed.forEach((a) => { if (a[4]) ppoShapleyRow.set(a[0], ppoShapleyRow.size); });
+
+  function setUpPpo() {
+    if (!ppo) return;
+    byId('ppo-section').hidden = false;
+    byId('ppo-heading').textContent = ppo.compare
+      ? 'PPO side by side: what ' + ppo.origin + ' would do on this observation'
+      : 'Why the PPO model chose its action';
+    byId('ppo-quantity').textContent = 'Attributed quantity: ' + ppo.quantity;
+  }
+
+  function showPpo(k) {
+    if (!ppo) return;
+    const status = byId('ppo-status');
+    const tbody = byId('ppo-table').tBodies[0];
+    status.replaceChildren();
+    const i = ppoAttributed.get(k);
+    const action = ppo.actions[k];
+    const tpgAction = isTpg ? data.actions[step(k).vertex][0] : action;
+    const line = 'PPO chooses ' + actionIdLabel(action) + ', logit margin ' + fmt(ppoMargins[k]) + ' over ' +
+      actionIdLabel(ppo.runner_ups[k]) + (isTpg ? (action === tpgAction ? ' (the TPG agent chose the same)' :
+      ' (the TPG agent chose ' + actionLabel(step(k).vertex) + ')') : '') +
+      (isTpg ? '. Over the episode they agree on ' + ppo.agree + ' of ' + stepCount + ' steps.' : '.');
+    status.appendChild(el('span', line, 'ppo-line'));
+    if (i === undefined) {
+      tbody.replaceChildren();
+      return;
+    }
+    const [, points, error, tolerance, hasShapley, permutations] = ppo.attributed[i];
+    status.appendChild(el('span', ' Integrated Gradients over ' + points + ' points, completeness error ' +
+      fmt(error) + ' (tolerance ' + fmt(tolerance) + ')' + (hasShapley ? '; Shapley values sampled over ' +
+      permutations + ' permutations (± standard error).' : '; no Shapley values at this step (see --ppo-shapley-steps).')));
+    const n = beamCount;
+    const srow = ppoShapleyRow.get(k);
+    const ig = ppoIg.subarray(i * n, (i + 1) * n);
+    const sh = srow !== undefined ? ppoShapley.subarray(srow * n, (srow + 1) * n) : null;
+    const se = srow !== undefined ? ppoStderr.subarray(srow * n, (srow + 1) * n) : null;
+    const order = [...ig.keys()].filter((b) => ig[b] !== 0 || (sh && sh[b] !== 0))
+      .sort((a, b) => Math.abs(ig[b]) - Math.abs(ig[a])).slice(0, 16);
+    let largestIg = 0, largestSh = 0;
+    for (const b of order) { largestIg = Math.max(largestIg, Math.abs(ig[b])); if (sh) largestSh = Math.max(largestSh, Math.abs(sh[b])); }
+    const s = step(k);
+    tbody.replaceChildren(...order.map((b) => row([el('td', inputLabel(b)),
+      el('td', fromEpisode ? short(s.distances[b]) + ' m' : ''), el('td', short(ig[b])), bar(ig[b], largestIg),
+      el('td', sh ? short(sh[b]) + ' ± ' + short(se[b]) : ''), sh ? bar(sh[b], largestSh) : el('td')])));
   }
 
   // ---- trajectory ---------------------------------------------------------------------------
@@ -331,13 +630,18 @@
     (num(image.max[1]) - y) / (num(image.max[1]) - num(image.min[1]))];
 
   function showPosition(k) {
-    const [u, v] = toImage(steps[k][X], steps[k][Y]);
+    if (!image) return;
+    const [u, v] = toImage(columns.x[k], columns.y[k]);
     const marker = byId('position-marker');
     marker.style.left = (100 * u) + '%';
     marker.style.top = (100 * v) + '%';
   }
 
   function setUpTrajectory() {
+    if (!image) {
+      hide('trajectory-section', 'No trajectory: these decisions were taken on recorded observations, without the simulator.');
+      return;
+    }
     const img = byId('trajectory-image');
     img.src = image.file;
     img.width = image.width;
@@ -346,27 +650,27 @@
       const rect = img.getBoundingClientRect();
       const u = (event.clientX - rect.left) / rect.width, v = (event.clientY - rect.top) / rect.height;
       let best = 0, bestDistance = Infinity;
-      steps.forEach((s, k) => {
-        const [su, sv] = toImage(s[X], s[Y]);
+      for (let k = 0; k < stepCount; ++k) {
+        const [su, sv] = toImage(columns.x[k], columns.y[k]);
         const d = (su - u) * (su - u) + (sv - v) * (sv - v);
         if (d < bestDistance) { bestDistance = d; best = k; }
-      });
+      }
       setStep(best);
     });
   }
 
-  // ---- fragile decisions and usage statistics -----------------------------------------------
+  // ---- fragile decisions, usage statistics, importance ----------------------------------------
 
   function showFragile() {
     const list = byId('fragile');
     if (data.fragile.length === 0) list.appendChild(el('li', 'no decision with a margin', 'missing'));
-    for (const [step, margin, team] of data.fragile) {
+    for (const [k, margin, team] of data.fragile) {
       const item = el('li');
-      item.dataset.step = step;
-      const button = el('button', 'step ' + step + ': margin ' + fmt(margin) + ' at T' + team + ', ' +
-        actionLabel(steps[step][VERTEX]));
+      item.dataset.step = k;
+      const button = el('button', 'step ' + k + ': margin ' + fmt(margin) + (isTpg ? ' at T' + team + ', ' +
+        actionLabel(step(k).vertex) : ', ' + actionIdLabel(step(k).vertex)));
       button.type = 'button';
-      button.addEventListener('click', () => setStep(step));
+      button.addEventListener('click', () => setStep(k));
       item.appendChild(button);
       list.appendChild(item);
     }
@@ -374,6 +678,11 @@
 
   function showStats() {
     const s = data.stats;
+    if (!s) {
+      hide('stats-section', isTpg ? 'Usage statistics count decisions over simulated episodes; these are recorded observations.'
+        : 'Usage statistics count teams and edges: a PPO model has none.');
+      return;
+    }
     const dl = byId('stats-summary');
     addTerm(dl, 'seeds', s.seeds[0] === s.seeds[1] ? String(s.seeds[0]) : s.seeds[0] + '..' + s.seeds[1]);
     addTerm(dl, 'episodes', s.episodes + ' (' + Object.entries(s.outcomes).map(([o, n]) => n + ' ' + o).join(', ') + ')');
@@ -383,12 +692,12 @@
     const lengths = s.path_length_histogram.map((n, len) => [len, n]).filter(([, n]) => n > 0);
     addTerm(dl, 'path lengths', lengths.map(([len, n]) => len + ': ' + n).join(', '));
 
-    const teams = s.team_visits.map((visits, team) => [team, visits]).filter(([, v]) => v > 0)
+    const visited = s.team_visits.map((visits, team) => [team, visits]).filter(([, v]) => v > 0)
       .sort((a, b) => b[1] - a[1] || a[0] - b[0]).slice(0, 10);
-    replaceRows(byId('stats-teams').tBodies[0], teams.map(([team, visits]) =>
+    byId('stats-teams').tBodies[0].replaceChildren(...visited.map(([team, visits]) =>
       row([el('td', 'T' + team), el('td', visits), el('td', fmt(visits / Math.max(s.decisions, 1)))])));
 
-    replaceRows(byId('stats-margins').tBodies[0], [['team visits', s.visit_margin], ['decisions (smallest)', s.decision_margin]]
+    byId('stats-margins').tBodies[0].replaceChildren(...[['team visits', s.visit_margin], ['decisions (smallest)', s.decision_margin]]
       .map(([name, d]) => row([el('th', name), ...d.quantiles.map(numberCell)])));
 
     const canvas = byId('stats-beams');
@@ -406,26 +715,42 @@
     for (let b = 0; b < reads.length; b += 18) g.fillText(String(b), b * w, canvas.height - 2);
   }
 
+  function showImportance() {
+    if (!data.importance) {
+      hide('importance-section', 'Global importance sums Shapley values of TPG decisions; see the PPO attribution per step.');
+      return;
+    }
+    byId('importance-scope').textContent = 'Mean |Shapley value| per beam over ' + data.importance.scope +
+      ' (the rose: wedge area, darker when the beam was more often the largest contribution), and ' +
+      'each decision\'s contribution of the most important beams (the beeswarm, coloured by the beam\'s value).';
+    const svg = importSvg(data.importance.svg);
+    if (svg) byId('importance').appendChild(svg);
+  }
+
   // ---- the selected step --------------------------------------------------------------------
 
   const slider = byId('step-slider');
   let current = -1;
+  // Everything that shows the selected step; issue 20's timeline strip adds itself here too.
+  const stepListeners = [showAnswer, highlightPath, showPosition];
+  if (isTpg) stepListeners.push(showBids, showAttribution);
+  if (data.lidar) stepListeners.push(showLidar);
+  if (ppo) stepListeners.push(showPpo);
 
   function setStep(k, updateAddress = true) {
-    if (!Number.isInteger(k) || steps.length === 0) return;
-    k = Math.max(0, Math.min(steps.length - 1, k));
+    if (!Number.isInteger(k) || stepCount === 0) return;
+    k = Math.max(0, Math.min(stepCount - 1, k));
     if (k === current) return;
     current = k;
     slider.value = String(k);
-    const s = steps[k];
-    byId('step-number').textContent = k + ' of ' + (steps.length - 1);
-    byId('step-state').textContent = 't = ' + fmt(s[TIME]) + ' s, (' + fmt(s[X]) + ', ' + fmt(s[Y]) + ') m → ' +
-      actionLabel(s[VERTEX]);
-    highlightPath(k);
-    showBids(k);
-    showLidar(k);
-    showAttribution(k);
-    showPosition(k);
+    const s = step(k);
+    s.vertexActionId = isTpg ? data.actions[s.vertex][0] : s.vertex;
+    byId('step-number').textContent = k + ' of ' + (stepCount - 1);
+    const chosen = isTpg ? actionLabel(s.vertex) : actionIdLabel(s.vertex);
+    byId('step-state').textContent = fromEpisode
+      ? 't = ' + fmt(s.time) + ' s, (' + fmt(s.x) + ', ' + fmt(s.y) + ') m → ' + chosen
+      : 'row ' + k + ' → ' + chosen;
+    for (const show of stepListeners) show(k);
     for (const item of byId('fragile').children) item.classList.toggle('current', Number(item.dataset.step) === k);
     if (updateAddress) history.replaceState(null, '', '#step=' + k);
   }
@@ -435,8 +760,15 @@
     return match ? Number(match[1]) : null;
   }
 
+  // Issue 20: the strip above the slider (critical steps, the point of no return, certified
+  // radii) is drawn from data.timeline here; a click on a mark calls setStep.
+  function showTimelineStrip() {
+    if (!data.timeline) return;
+    byId('timeline-strip').hidden = false;
+  }
+
   function setUpTimeline() {
-    slider.max = String(Math.max(steps.length - 1, 0));
+    slider.max = String(Math.max(stepCount - 1, 0));
     slider.addEventListener('input', () => setStep(Number(slider.value)));
     byId('step-prev').addEventListener('click', () => setStep(current - 1));
     byId('step-next').addEventListener('click', () => setStep(current + 1));
@@ -445,7 +777,7 @@
       if (event.altKey || event.ctrlKey || event.metaKey) return;
       if (event.key in moves) setStep(current + moves[event.key]);
       else if (event.key === 'Home') setStep(0);
-      else if (event.key === 'End') setStep(steps.length - 1);
+      else if (event.key === 'End') setStep(stepCount - 1);
       else return;
       event.preventDefault();  // the slider would move a second time
     });
@@ -453,17 +785,26 @@
       const k = stepFromAddress();
       if (k !== null) setStep(k, false);
     });
+    showTimelineStrip();
   }
 
   showSummary();
-  importGraph();
+  setUpGraph();
   setUpTrajectory();
+  setUpPpo();
+  if (!isTpg) {
+    hide('bids-section', 'A PPO model has no teams or bids.');
+    hide('attribution-section', 'Shapley values of the path margin are for TPG agents; the PPO attribution is below.');
+  } else {
+    byId('attribution-quantity').textContent = 'Attributed quantity: ' + data.attribution.quantity;
+    byId('attribution-unread').textContent = 'Beams not read: ' + data.attribution.unread;
+  }
+  if (!data.lidar) hide('lidar-section', 'No LiDAR fan: the inputs are recorded observations of an environment the report knows nothing about.');
   showFragile();
   showStats();
-  byId('attribution-quantity').textContent = 'Attributed quantity: ' + data.attribution.quantity;
-  byId('attribution-unread').textContent = 'Beams not read: ' + data.attribution.unread;
+  showImportance();
   setUpTimeline();
-  if (steps.length === 0) byId('step-state').textContent = 'the episode has no decision';
+  if (stepCount === 0) byId('step-state').textContent = 'the episode has no decision';
   const first = stepFromAddress();
   setStep(first !== null ? first : 0, false);
   // Tests and scripts: the page is ready, and this is how to move it.

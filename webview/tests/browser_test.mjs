@@ -1,11 +1,14 @@
 // The report page in a real browser: Debian's chromium, headless, driven by playwright-core.
 // Writes reports with the CLI, opens them from file:// and checks that nothing leaves file://, no
-// console error appears, step K's path is highlighted in the graph and its bid tables equal the
-// trace's numbers, the slider, the keys and the address move the step, and hostile strings stay
-// text. Prints the time to interactive; saves a screenshot.
+// console error appears, the answer paragraph heads the step view, the default graph is the small
+// one (what decided the episode) with the whole graph one click away, step K's path is
+// highlighted in the graph and its bid tables equal the trace's numbers, the slider, the keys and
+// the address move the step, the PPO panel of `report --compare` shows what PPO would do, a
+// report on recorded observations says what it leaves out, and hostile strings stay text.
+// Prints the time to interactive; saves a screenshot.
 //
 // node browser_test.mjs --cli BIN --node-modules DIR --agents DIR --fixtures DIR --env ENV.json
-//                       --out DIR --screenshot PNG
+//                       --ppo MODEL.json --out DIR --screenshot PNG
 // Exit 0: passed, 1: failed, 77: skipped (no chromium or no node_modules, unless
 // TPGX_REQUIRE_BROWSER=1, which makes that a failure).
 import { execFileSync } from 'node:child_process';
@@ -24,7 +27,7 @@ function parseArgs(argv) {
     if (!argv[i].startsWith('--') || i + 1 >= argv.length) throw new Error('bad argument ' + argv[i]);
     args[argv[i].slice(2)] = argv[i + 1];
   }
-  for (const key of ['cli', 'node-modules', 'agents', 'env', 'out', 'screenshot'])
+  for (const key of ['cli', 'node-modules', 'agents', 'env', 'ppo', 'out', 'screenshot'])
     if (!args[key]) throw new Error('missing --' + key);
   return args;
 }
@@ -108,8 +111,27 @@ async function shownStep(page) {
 // Step k of the page against step k of the trace. Comparison: each bid cell's data-value is
 // JavaScript's shortest text of the page's double and must equal that of the trace's double
 // (so the doubles are equal), and its text must be the display rule applied to the trace's double.
+// A trace step's visits with ranked bids and margins: version 2 files leave them out (they are
+// derived: NaN ranks as -inf, the margin is the best ranked bid minus the runner-up's).
+function visitsOf(step) {
+  return step.path.map((visit) => {
+    const edges = visit.edges.map((e) => e.length === 3 ? [e[0], e[1], Number.isNaN(traceNumber(e[1])) ? '-inf' : e[1], e[2]] : e);
+    let margin = visit.margin;
+    if (margin === undefined) {
+      let best = -Infinity, second = -Infinity;
+      for (const e of edges) {
+        const r = traceNumber(e[2]);
+        if (r >= best) { second = best; best = r; } else if (r > second) second = r;
+      }
+      margin = edges.length < 2 ? Infinity : best === second ? 0 : best - second;
+    }
+    return { team: visit.team, winner: visit.winner, margin, edges };
+  });
+}
+
 function checkStep(shown, trace, k, how) {
-  const step = trace.steps[k];
+  const step = Object.assign({}, trace.steps[k]);
+  step.path = visitsOf(trace.steps[k]);
   check(shown.step === k, `${how}: the page shows step ${shown.step}, not ${k}`);
   check(shown.slider === k, `${how}: the slider is at ${shown.slider}, not ${k}`);
   const expectedIds = [];
@@ -169,6 +191,15 @@ async function main() {
   const cautious = join(args.agents, 'cautious.json');
   const longWriteMs = runCli(args.cli, ['report', cautious, '--env', args.env, '--seed', '0', '-o', longDir]);
   runCli(args.cli, ['trace', cautious, '--env', args.env, '--seed', '0', '-o', longTracePath]);
+  // The same episode with the bundled PPO model beside it, and the agent on recorded observations.
+  const compareDir = join(out, 'compare-report');
+  runCli(args.cli, ['report', agent, '--env', args.env, '--seed', seed, '--compare', args.ppo,
+    '--ppo-shapley-steps', '5', '-o', compareDir]);
+  const observations = args.fixtures ? join(args.fixtures, 'observations.csv') : '';
+  const observationDir = join(out, 'observation-report');
+  const haveObservations = fixture && existsSync(fixture) && existsSync(observations);
+  if (haveObservations)
+    runCli(args.cli, ['report', fixture, '--observations', observations, '--explain-steps', '40', '-o', observationDir]);
   const trace = JSON.parse(readFileSync(tracePath, 'utf8'));
   const longTrace = JSON.parse(readFileSync(longTracePath, 'utf8'));
   const n = trace.steps.length;
@@ -191,6 +222,35 @@ async function main() {
     // The address selects the step.
     const { page, problems } = await openReport(context, reportDir, '#step=' + k);
     checkStep(await shownStep(page), trace, k, 'address #step=' + k);
+
+    // The answer comes first: a paragraph on the selected decision above the tables.
+    const answer = await page.evaluate(() => {
+      const box = document.querySelector('#answer .answer-text');
+      const bids = document.getElementById('bids-section');
+      return { text: box ? box.textContent : '', before: box ? !!(box.compareDocumentPosition(bids) & Node.DOCUMENT_POSITION_FOLLOWING) : false };
+    });
+    check(new RegExp('^Step ' + k + ': action ').test(answer.text), `the answer paragraph of step ${k} is missing: "${answer.text}"`);
+    check(answer.before, 'the answer paragraph is not above the bid tables');
+    console.log('answer for step ' + k + ': ' + answer.text);
+
+    // The default graph is what decided the episode; the whole graph is one click away.
+    const graph = await page.evaluate(() => ({
+      kind: document.getElementById('graph').dataset.graph,
+      teams: Number(document.getElementById('graph').dataset.teams),
+      drawn: document.querySelectorAll('#graph svg g.node.team').length,
+      whole: JSON.parse(document.getElementById('data').textContent).graph.whole_teams,
+    }));
+    check(graph.kind === 'default' && graph.drawn === graph.teams, `default graph: ${JSON.stringify(graph)}`);
+    check(graph.teams <= graph.whole, `the default graph (${graph.teams} teams) is larger than the whole (${graph.whole})`);
+    await page.click('#graph-toggle');
+    const whole = await page.evaluate(() => ({
+      kind: document.getElementById('graph').dataset.graph,
+      drawn: document.querySelectorAll('#graph svg g.node.team').length,
+    }));
+    check(whole.kind === 'whole' && whole.drawn === graph.whole, `whole graph after one click: ${JSON.stringify(whole)}`);
+    checkStep(await shownStep(page), trace, k, 'whole graph, step ' + k);
+    await page.click('#graph-toggle');
+    console.log(`graph: ${graph.teams} teams by default, ${graph.whole} in the whole graph`);
 
     // The slider, then the keys.
     const k2 = Math.floor(n / 2);
@@ -248,6 +308,40 @@ async function main() {
     await long.page.keyboard.press('End');
     checkStep(await shownStep(long.page), longTrace, longTrace.steps.length - 1, 'long report, End');
     checkClean(long.problems, 'long report');
+
+    // PPO side by side: what the bundled PPO model would do at the same step, and why.
+    const compare = await openReport(context, compareDir, '#step=' + k);
+    const ppoPanel = await compare.page.evaluate(() => ({
+      visible: !document.getElementById('ppo-section').hidden,
+      line: (document.querySelector('#ppo-status .ppo-line') || {}).textContent || '',
+      rows: document.querySelectorAll('#ppo-table tbody tr').length,
+      answer: (document.querySelector('#ppo-answer .answer-text') || {}).textContent || '',
+      tpgAnswer: (document.querySelector('#answer .answer-text') || {}).textContent || '',
+    }));
+    check(ppoPanel.visible, 'the PPO panel is hidden in a --compare report');
+    check(/^PPO chooses /.test(ppoPanel.line), `PPO panel: "${ppoPanel.line}"`);
+    check(ppoPanel.rows > 0, 'the PPO panel lists no attribution');
+    check(/the PPO model chooses/.test(ppoPanel.answer), `PPO answer: "${ppoPanel.answer}"`);
+    check(/^Step /.test(ppoPanel.tpgAnswer), 'the TPG answer is missing from the --compare report');
+    checkStep(await shownStep(compare.page), trace, k, 'compare report');
+    console.log('PPO at step ' + k + ': ' + ppoPanel.answer);
+    checkClean(compare.problems, 'compare report');
+
+    // Recorded observations: no forest, and the page says what it leaves out.
+    if (haveObservations) {
+      const obs = await openReport(context, observationDir, '#step=3');
+      const seenObs = await obs.page.evaluate(() => ({
+        notes: document.getElementById('notes').textContent,
+        lidar: document.getElementById('lidar-section').textContent,
+        answer: (document.querySelector('#answer .answer-text') || {}).textContent || '',
+        tables: document.querySelectorAll('#bids .bid-team').length,
+      }));
+      check(/left out/.test(seenObs.notes), `observation report notes: "${seenObs.notes}"`);
+      check(/No LiDAR/.test(seenObs.lidar), 'the observation report does not say the LiDAR fan is left out');
+      check(/^Step 3: action /.test(seenObs.answer), `observation report answer: "${seenObs.answer}"`);
+      check(seenObs.tables > 0, 'the observation report shows no bid table');
+      checkClean(obs.problems, 'observation report');
+    }
 
     // Hostile strings render as text.
     const hostile = await openReport(context, hostileDir, '');
