@@ -27,4 +27,17 @@ tpg::Agent load_agent_argument(const std::string& path) {
   return tpg::load_agent(path);
 }
 
+tpg::Agent load_agent_for_observations(const std::string& path, std::size_t observation_size) {
+  if (std::filesystem::path(path).extension() == ".dot") {
+    tpg::GegelatiImportOptions options;
+    options.observation_size = static_cast<int>(observation_size);
+    tpg::Agent agent = tpg::import_gegelati_dot(path, options);
+    for (auto& action : agent.actions) action.label.clear();
+    return agent;
+  }
+  if (ppo::is_model_file(path))
+    throw ConfigError(path + ": a PPO model; --observations explains TPG agents only");
+  return tpg::load_agent(path);
+}
+
 }  // namespace tpgx::cli

@@ -9,12 +9,19 @@
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
 #include "core/forest/config.hpp"
+#include "core/ppo/model.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/util/atomic_file.hpp"
 #include "core/util/csv.hpp"
 #include "core/util/json_config.hpp"
+#include "core/util/rng.hpp"
+#include "explain/answer.hpp"
 #include "explain/attribution.hpp"
 #include "explain/episode.hpp"
+#include "explain/importance.hpp"
+#include "explain/ppo_attribution.hpp"
+#include "explain/ppo_trace.hpp"
+#include "explain/program_formula.hpp"
 #include "explain/stats.hpp"
 #include "explain/trace.hpp"
 #include "explain/trace_compare.hpp"
@@ -66,14 +73,28 @@ struct TraceArgs {
 int run_verify(const TraceArgs& a) {
   if (a.agent.empty()) throw ConfigError("trace --verify TRACE.json AGENT: the AGENT is missing");
   const EpisodeTrace recorded = load_trace(a.verify);
-  const tpg::Agent agent = load_agent_argument(a.agent);
-  const std::string hash = tpg::agent_hash(agent);
+  const bool ppo = ppo::is_model_file(a.agent);
+  if (ppo != (recorded.policy == TracePolicy::kPpo))
+    throw ConfigError(a.agent + ": " + (ppo ? "a PPO model" : "a TPG agent") + ", but " + a.verify +
+                      " is the trace of " + (ppo ? "a TPG agent" : "a PPO model"));
+  std::unique_ptr<tpg::Agent> agent;
+  std::unique_ptr<ppo::PpoModel> model;
+  std::string hash;
+  if (ppo) {
+    model = std::make_unique<ppo::PpoModel>(ppo::load_model(a.agent));
+    hash = ppo_model_hash(*model);
+  } else {
+    agent = std::make_unique<tpg::Agent>(load_agent_argument(a.agent));
+    hash = tpg::agent_hash(*agent);
+  }
   if (hash != recorded.agent_hash) {
     std::cout << "differs: header, field agent_hash: recorded " << recorded.agent_hash << ", agent "
               << a.agent << " has " << hash << "\n";
     return kFailure;
   }
-  const EpisodeTrace replayed = trace_episode(agent, recorded.config, recorded.seed, recorded.root);
+  const EpisodeTrace replayed =
+      ppo ? trace_ppo_episode(*model, recorded.config, recorded.seed)
+          : trace_episode(*agent, recorded.config, recorded.seed, recorded.root);
   if (const auto difference = first_difference(recorded, replayed)) {
     std::cout << "differs: " << difference->describe() << "\n";
     return kFailure;
@@ -88,13 +109,18 @@ int run_trace(const TraceArgs& a) {
   if (a.agent.empty() || a.env.empty() || a.output.empty())
     throw ConfigError(
         "trace AGENT --env ENV.json --seed S -o TRACE.json: AGENT, --env and -o are required");
-  const tpg::Agent agent = load_agent_argument(a.agent);
   const forest::ForestConfig config = forest::load_forest_config(a.env);
-  const EpisodeTrace trace = trace_episode(agent, config, a.seed, a.root);
+  const bool ppo = ppo::is_model_file(a.agent);
+  const EpisodeTrace trace =
+      ppo ? trace_ppo_episode(ppo::load_model(a.agent), config, a.seed)
+          : trace_episode(load_agent_argument(a.agent), config, a.seed, a.root);
   const std::string text = trace_file_text(trace);
   write_file_atomic(a.output, text);
-  std::cout << "trace: seed " << trace.seed << ", root " << trace.root << " ("
-            << vertex_name(trace.root_vertex) << "): " << trace.steps.size() << " steps, outcome "
+  std::cout << "trace: seed " << trace.seed << ", "
+            << (ppo ? std::string("PPO model")
+                    : "root " + std::to_string(trace.root) + " (" + vertex_name(trace.root_vertex) +
+                          ")")
+            << ": " << trace.steps.size() << " steps, outcome "
             << forest::outcome_name(trace.outcome) << ", TPG score " << num(trace.tpg_score)
             << "; wrote " << a.output << " (" << text.size() << " bytes)\n";
   return kOk;
@@ -105,7 +131,7 @@ int run_trace(const TraceArgs& a) {
 struct StatsArgs {
   std::string agent, env, seeds = "0..99", output;
   std::uint32_t root = 0;
-  bool json = false;
+  bool json = false, no_importance = false;
 };
 
 void print_distribution(std::ostream& out, const char* name, const Distribution& d) {
@@ -166,14 +192,34 @@ std::string stats_text(const tpg::Agent& agent, const UsageStats& s) {
   out << "\n";
   print_distribution(out, "margin per team visit", s.visit_margin);
   print_distribution(out, "smallest margin per decision", s.decision_margin);
+  if (s.importance) {
+    const BeamImportance& m = *s.importance;
+    const InputNames names = lidar_input_names(m.sum_abs_shapley.size());
+    std::vector<std::size_t> order(m.sum_abs_shapley.size());
+    for (std::size_t b = 0; b < order.size(); ++b) order[b] = b;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+      return m.sum_abs_shapley[x] > m.sum_abs_shapley[y];
+    });
+    out << "global importance (mean |Shapley| of the path margin over the " << m.decisions
+        << " decisions; top: decisions where the beam contributed most):\n";
+    int shown_beams = 0;
+    for (std::size_t b : order) {
+      if (m.sum_abs_shapley[b] == 0 || shown_beams == 12) break;
+      out << "  " << names.label(b) << ": " << num(m.mean_abs_shapley(b)) << ", top in "
+          << m.top_beam[b] << ", a player in " << m.players[b] << "\n";
+      ++shown_beams;
+    }
+    if (!shown_beams) out << "  no beam contributed\n";
+  }
   return out.str();
 }
 
 int run_stats(const StatsArgs& a) {
   const tpg::Agent agent = load_agent_argument(a.agent);
   const forest::ForestConfig config = forest::load_forest_config(a.env);
-  const UsageStats stats =
-      collect_stats(agent, config, parse_seed_range(a.seeds, "--seeds"), a.root);
+  const SeedRange seeds = parse_seed_range(a.seeds, "--seeds");
+  UsageStats stats = collect_stats(agent, config, seeds, a.root);
+  if (!a.no_importance) stats.importance = collect_importance(agent, config, seeds, a.root);
   const std::string json = stats_to_json(agent, stats).dump(1) + "\n";
   if (!a.output.empty()) write_file_atomic(a.output, json);
   std::cout << (a.json ? json : stats_text(agent, stats));
@@ -183,27 +229,42 @@ int run_stats(const StatsArgs& a) {
 // ---- why ------------------------------------------------------------------------------------
 
 struct WhyArgs {
-  std::string trace, agent_positional, agent_option, output;
-  long step = -1;
+  std::string trace, agent_positional, agent_option, output, observations;
+  long step = -1, row = -1;
+  std::uint32_t root = 0;
   std::size_t fragile = 10;
   bool json = false, fidelity = false;
 };
 
-std::string crossing_text(const tpg::Agent& agent, const EpisodeTrace& t, const Crossing& c) {
+std::string crossing_text(const Crossing& c) {
   return "at " + format_double(c.threshold) + " -> action " + std::to_string(c.new_action_id) +
-         " \"" + action_vertex_label(agent, t.config, c.new_action_vertex) + "\" (" +
+         (c.new_action_label.empty() ? std::string() : " \"" + c.new_action_label + "\"") + " (" +
          format_double(c.before) + " keeps it)";
 }
 
+// The formulas of a decision's programs, each written once: "P12: s1 = ...; bid = ...".
+std::string formula_line(const tpg::Agent& agent, std::uint32_t program, const InputNames& names) {
+  if (program >= agent.programs.size()) return "";
+  return formula_text(program_formula(agent, agent.programs[program]), names, false).one_line();
+}
+
 std::string why_text(const tpg::Agent* agent, const EpisodeTrace& t, const StepExplanation& e,
-                     const std::vector<FragileStep>& fragile,
+                     const DecisionAnswer& answer, const std::vector<FragileStep>& fragile,
                      const std::vector<FidelityRow>& fidelity) {
   const TraceStep& s = t.steps[e.step];
+  const InputNames names = trace_input_names(t);
   std::ostringstream out;
-  out << "step " << e.step << " of " << t.steps.size() << " (seed " << t.seed << ", root " << t.root
-      << "): t " << num(s.time) << " s, UAV at (" << num(s.x) << ", " << num(s.y) << "), velocity ("
-      << num(s.vx) << ", " << num(s.vy) << ")\n";
-  out << "action " << s.action_id << " \"" << s.action_label << "\"\n";
+  out << answer.text << "\n\n";
+  if (t.has_environment) {
+    out << "step " << e.step << " of " << t.steps.size() << " (seed " << t.seed << ", root "
+        << t.root << "): t " << num(s.time) << " s, UAV at (" << num(s.x) << ", " << num(s.y)
+        << "), velocity (" << num(s.vx) << ", " << num(s.vy) << ")\n";
+  } else {
+    out << "row " << e.step << " of " << t.steps.size() << " recorded observations (root " << t.root
+        << "); no simulator: state, trajectory, LiDAR fan and what-if rollouts are left out\n";
+  }
+  out << "action " << s.action_id << (s.action_label.empty() ? "" : " \"" + s.action_label + "\"")
+      << "\n";
   out << "path:\n";
   for (const TeamVisit& v : t.path(e.step)) {
     out << "  T" << v.team << " (margin " << num(v.margin) << ")\n";
@@ -212,15 +273,16 @@ std::string why_text(const tpg::Agent* agent, const EpisodeTrace& t, const StepE
       out << "    edge " << k << " P" << b.program << ": bid " << num(b.raw_bid);
       if (!(b.raw_bid == b.ranked_bid)) out << " (ranked " << num(b.ranked_bid) << ")";
       out << " -> " << vertex_name(b.destination) << (k == v.winner ? "   <- winner" : "") << "\n";
+      if (agent) out << "      " << formula_line(*agent, b.program, names) << "\n";
       ++k;
     }
   }
   const auto obs = t.observation(e.step);
-  const auto dist = t.distance(e.step);
   out << "beams read (" << e.read_beams.size() << "):\n";
   for (std::size_t i = 0; i < e.read_beams.size(); ++i) {
     const std::uint16_t b = e.read_beams[i];
-    out << "  beam " << b << ": " << num(obs[b]) << " (" << num(dist[b]) << " m)";
+    out << "  " << names.label(b) << ": " << num(obs[b]);
+    if (t.has_environment) out << " (" << num(t.distance(e.step)[b]) << " m)";
     if (e.has_agent) out << ", Shapley " << num(e.attribution.beams[i].shapley);
     out << "\n";
   }
@@ -244,20 +306,21 @@ std::string why_text(const tpg::Agent* agent, const EpisodeTrace& t, const StepE
     out << "thresholds (each beam alone, others at their recorded values; confirmed by "
            "re-running):\n";
     for (const BeamThreshold& th : e.thresholds) {
-      out << "  beam " << th.beam << " (" << num(th.value) << "): ";
+      out << "  " << names.label(th.beam) << " (" << num(th.value) << "): ";
       if (!th.lower.found && !th.upper.found) {
         out << "no change within [0, 1]\n";
         continue;
       }
-      out << "lowering: " << (th.lower.found ? crossing_text(*agent, t, th.lower) : "no change")
-          << "; raising: " << (th.upper.found ? crossing_text(*agent, t, th.upper) : "no change")
-          << "\n";
+      out << "lowering: " << (th.lower.found ? crossing_text(th.lower) : "no change")
+          << "; raising: " << (th.upper.found ? crossing_text(th.upper) : "no change") << "\n";
     }
   }
-  out << "most fragile steps (smallest margin on the path):\n";
+  out << "most fragile " << (t.has_environment ? "steps" : "rows")
+      << " (smallest margin on the path):\n";
   for (const FragileStep& f : fragile)
-    out << "  step " << f.step << ": margin " << num(f.margin) << " at T" << f.team << ", action "
-        << f.action_id << " \"" << f.action_label << "\"\n";
+    out << "  " << (t.has_environment ? "step " : "row ") << f.step << ": margin " << num(f.margin)
+        << " at T" << f.team << ", action " << f.action_id
+        << (f.action_label.empty() ? "" : " \"" + f.action_label + "\"") << "\n";
   if (!fidelity.empty()) {
     out << "fidelity (set k beams to 1.0; how often the action changes):\n";
     for (const FidelityRow& r : fidelity)
@@ -267,13 +330,143 @@ std::string why_text(const tpg::Agent* agent, const EpisodeTrace& t, const StepE
   return out.str();
 }
 
-int run_why(const WhyArgs& a) {
-  const EpisodeTrace trace = load_trace(a.trace);
+// The agent of `why`: given once (positional or --agent), or not at all.
+std::string why_agent_path(const WhyArgs& a) {
   if (!a.agent_positional.empty() && !a.agent_option.empty() &&
       a.agent_positional != a.agent_option)
     throw ConfigError("why: two different agents given (" + a.agent_positional + ", " +
                       a.agent_option + ")");
-  const std::string agent_path = a.agent_option.empty() ? a.agent_positional : a.agent_option;
+  return a.agent_option.empty() ? a.agent_positional : a.agent_option;
+}
+
+int explain_and_print(const WhyArgs& a, const tpg::Agent* agent, const EpisodeTrace& trace,
+                      std::size_t step) {
+  const std::vector<FragileStep> fragile = fragile_steps(trace, a.fragile);
+  const StepExplanation e = explain_step(agent, trace, step);
+  std::vector<FidelityRow> fidelity;
+  if (a.fidelity) {
+    if (!agent) throw ConfigError("why --fidelity needs the trace's AGENT");
+    fidelity = fidelity_check(tpg::compile_agent(*agent), trace, 3, {});
+  }
+  // The certified radius of issue 20 plugs in here (answer_decision's last argument).
+  const DecisionAnswer answer = answer_decision(trace, e, trace_input_names(trace));
+  const std::string json = why_to_json(agent, trace, e, fragile, fidelity, &answer).dump(1) + "\n";
+  if (!a.output.empty()) write_file_atomic(a.output, json);
+  std::cout << (a.json ? json : why_text(agent, trace, e, answer, fragile, fidelity));
+  return kOk;
+}
+
+// why AGENT --observations OBS.csv --row K: a decision on a recorded observation of any
+// environment (no trace, no simulator).
+int run_why_observations(const WhyArgs& a) {
+  // The first positional is the agent here; the second (if any) must be the same agent.
+  WhyArgs b = a;
+  b.agent_positional = a.trace;
+  if (!a.agent_positional.empty() && a.agent_positional != a.trace)
+    throw ConfigError("why --observations: give one AGENT (found " + a.trace + " and " +
+                      a.agent_positional + ")");
+  const std::string agent_path = why_agent_path(b);
+  const ObservationTable table = read_observation_csv(a.observations);
+  const tpg::Agent agent = load_agent_for_observations(agent_path, table.width);
+  const EpisodeTrace trace = trace_observations(agent, table, a.root);
+  if (trace.steps.empty()) throw ConfigError(a.observations + ": no observation row");
+  std::size_t row = 0;
+  if (a.row >= 0) {
+    row = static_cast<std::size_t>(a.row);
+  } else {
+    const std::vector<FragileStep> fragile = fragile_steps(trace, 1);
+    if (!fragile.empty()) row = fragile.front().step;
+  }
+  if (row >= trace.steps.size())
+    throw ConfigError("--row: " + std::to_string(row) + " is beyond " + a.observations + " (" +
+                      std::to_string(trace.steps.size()) + " rows, 0 to " +
+                      std::to_string(trace.steps.size() - 1) + ")");
+  return explain_and_print(a, &agent, trace, row);
+}
+
+std::string ppo_why_text(const EpisodeTrace& t, std::size_t step, const PpoAttribution& a,
+                         const PpoAnswer& answer, const std::vector<PpoFragileStep>& fragile) {
+  const TraceStep& s = t.steps[step];
+  const InputNames names = trace_input_names(t);
+  std::ostringstream out;
+  out << answer.text << "\n\n";
+  out << "step " << step << " of " << t.steps.size() << " (seed " << t.seed << ", PPO model): t "
+      << num(s.time) << " s, UAV at (" << num(s.x) << ", " << num(s.y) << ")\n";
+  out << "action " << s.action_id << " \"" << s.action_label << "\", runner-up " << a.runner_up
+      << "; logit margin F(x) = " << num(a.value) << ", F(baseline) = " << num(a.value_baseline)
+      << "\n";
+  out << "attribution of " << kPpoAttributedQuantity << "\n";
+  out << "Integrated Gradients: " << a.ig_points << " points, completeness error "
+      << num(a.ig_completeness_error) << " (tolerance " << num(a.ig_tolerance) << ", "
+      << (a.ig_within_tolerance ? "met" : "NOT met") << ")\n";
+  if (a.has_shapley)
+    out << "Shapley values: " << a.permutations << " antithetic permutations over " << a.players
+        << " beams not at 1.0 (seed " << a.sampling_seed << ")\n";
+  out << "beams (value, distance, IG" << (a.has_shapley ? ", Shapley +- standard error" : "")
+      << "), largest |IG| first:\n";
+  std::vector<std::size_t> order(a.integrated_gradients.size());
+  for (std::size_t b = 0; b < order.size(); ++b) order[b] = b;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    return std::abs(a.integrated_gradients[x]) > std::abs(a.integrated_gradients[y]);
+  });
+  for (std::size_t b : order) {
+    if (a.integrated_gradients[b] == 0 && (!a.has_shapley || a.shapley[b] == 0)) continue;
+    out << "  " << names.label(b) << ": " << num(t.observation(step)[b]) << " ("
+        << num(t.distance(step)[b]) << " m), IG " << num(a.integrated_gradients[b]);
+    if (a.has_shapley)
+      out << ", Shapley " << num(a.shapley[b]) << " +- " << num(a.shapley_stderr[b]);
+    out << "\n";
+  }
+  out << "beams at 1.0 (nothing in range) get exactly 0 from both methods\n";
+  out << "most fragile steps (smallest logit margin):\n";
+  for (const PpoFragileStep& f : fragile)
+    out << "  step " << f.step << ": margin " << num(f.margin) << ", action " << f.action_id
+        << " \"" << f.action_label << "\"\n";
+  return out.str();
+}
+
+int run_why_ppo(const WhyArgs& a, const EpisodeTrace& trace, const std::string& model_path) {
+  if (model_path.empty())
+    throw ConfigError(a.trace + ": a PPO trace; give its model to explain a step");
+  if (a.fidelity) throw ConfigError("why --fidelity: TPG traces only");
+  if (!ppo::is_model_file(model_path))
+    throw ConfigError(model_path + ": " + a.trace + " is a PPO trace; give its PPO model");
+  const ppo::PpoModel model = ppo::load_model(model_path);
+  const std::string hash = ppo_model_hash(model);
+  if (hash != trace.agent_hash)
+    throw ConfigError(model_path + ": model hash " + hash + " is not the trace's (" +
+                      trace.agent_hash + ")");
+  if (trace.steps.empty()) throw ConfigError(a.trace + ": the trace has no step");
+  const std::vector<PpoFragileStep> fragile = ppo_fragile_steps(trace, a.fragile);
+  std::size_t step = fragile.empty() ? 0 : fragile.front().step;
+  if (a.step >= 0) step = static_cast<std::size_t>(a.step);
+  if (step >= trace.steps.size())
+    throw ConfigError("step " + std::to_string(step) + " does not exist: the trace has " +
+                      std::to_string(trace.steps.size()) + " steps");
+  PpoPolicyProbe probe(model);
+  const PpoAttribution attribution =
+      attribute_ppo(probe, trace.observation(step).data(), {},
+                    hash_seq({trace.seed, static_cast<std::uint64_t>(step)}));
+  if (attribution.action != trace.steps[step].action_id)
+    throw ConfigError(a.trace + ": the model does not choose the recorded action at step " +
+                      std::to_string(step) + " (try trace --verify)");
+  const PpoAnswer answer = ppo_answer(trace, step, attribution, trace_input_names(trace));
+  const std::string json =
+      ppo_why_to_json(trace, step, attribution, answer, fragile).dump(1) + "\n";
+  if (!a.output.empty()) write_file_atomic(a.output, json);
+  std::cout << (a.json ? json : ppo_why_text(trace, step, attribution, answer, fragile));
+  return kOk;
+}
+
+int run_why(const WhyArgs& a) {
+  if (!a.observations.empty()) return run_why_observations(a);
+  if (a.row >= 0)
+    throw ConfigError("why --row needs --observations OBS.csv (use --step for a trace)");
+  const EpisodeTrace trace = load_trace(a.trace);
+  const std::string agent_path = why_agent_path(a);
+  if (trace.policy == TracePolicy::kPpo) return run_why_ppo(a, trace, agent_path);
+  if (!agent_path.empty() && ppo::is_model_file(agent_path))
+    throw ConfigError(agent_path + ": a PPO model, but " + a.trace + " is a TPG agent's trace");
   std::unique_ptr<tpg::Agent> agent;
   if (!agent_path.empty()) {
     agent = std::make_unique<tpg::Agent>(load_agent_argument(agent_path));
@@ -283,22 +476,14 @@ int run_why(const WhyArgs& a) {
                         trace.agent_hash + ")");
   }
   if (trace.steps.empty()) throw ConfigError(a.trace + ": the trace has no step");
-  const std::vector<FragileStep> fragile = fragile_steps(trace, a.fragile);
   std::size_t step = 0;
-  if (a.step >= 0)
+  if (a.step >= 0) {
     step = static_cast<std::size_t>(a.step);
-  else if (!fragile.empty())
-    step = fragile.front().step;
-  const StepExplanation e = explain_step(agent.get(), trace, step);
-  std::vector<FidelityRow> fidelity;
-  if (a.fidelity) {
-    if (!agent) throw ConfigError("why --fidelity needs the trace's AGENT");
-    fidelity = fidelity_check(tpg::compile_agent(*agent), trace, 3, {});
+  } else {
+    const std::vector<FragileStep> fragile = fragile_steps(trace, 1);
+    if (!fragile.empty()) step = fragile.front().step;
   }
-  const std::string json = why_to_json(agent.get(), trace, e, fragile, fidelity).dump(1) + "\n";
-  if (!a.output.empty()) write_file_atomic(a.output, json);
-  std::cout << (a.json ? json : why_text(agent.get(), trace, e, fragile, fidelity));
-  return kOk;
+  return explain_and_print(a, agent.get(), trace, step);
 }
 
 void register_explain_commands(CLI::App& app, Registry& registry) {
@@ -306,7 +491,8 @@ void register_explain_commands(CLI::App& app, Registry& registry) {
   CLI::App* trace =
       registry.add(app, "trace", "Record one episode's decisions (or --verify a trace)",
                    [trace_args] { return run_trace(*trace_args); });
-  trace->add_option("agent", trace_args->agent, "Agent (.json, or a GEGELATI .dot file)");
+  trace->add_option("agent", trace_args->agent,
+                    "Agent (.json, or a GEGELATI .dot file), or a PPO model (.json)");
   trace->add_option("--env", trace_args->env, "Environment config (JSON)");
   trace->add_option("--seed", trace_args->seed, "Forest seed");
   trace->add_option("--root", trace_args->root, "Root index (default 0)");
@@ -324,15 +510,25 @@ void register_explain_commands(CLI::App& app, Registry& registry) {
   stats->add_option("--seeds", stats_args->seeds, "Forest seeds A..B, inclusive (default 0..99)");
   stats->add_option("--root", stats_args->root, "Root index (default 0)");
   stats->add_flag("--json", stats_args->json, "Print the JSON document instead of text");
+  stats->add_flag("--no-importance", stats_args->no_importance,
+                  "Leave out the global beam importance (Shapley values of every decision)");
   stats->add_option("-o,--output", stats_args->output, "Also write the JSON document to FILE");
 
   auto why_args = std::make_shared<WhyArgs>();
   CLI::App* why = registry.add(
       app, "why", "Explain one decision of a trace: path, beams, attribution, thresholds",
       [why_args] { return run_why(*why_args); });
-  why->add_option("trace", why_args->trace, "Trace file (from `trace`)")->required();
+  why->add_option("trace", why_args->trace,
+                  "Trace file (from `trace`); with --observations, the AGENT")
+      ->required();
   why->add_option("agent", why_args->agent_positional,
                   "The trace's agent (needed for attribution)");
+  why->add_option("--observations", why_args->observations,
+                  "OBS.csv: explain a decision on recorded observations of any environment "
+                  "(one row per observation, no header); the first argument is then the AGENT");
+  why->add_option("--row", why_args->row,
+                  "With --observations: the row to explain (default: the most fragile)");
+  why->add_option("--root", why_args->root, "With --observations: the root index (default 0)");
   why->add_option("--agent", why_args->agent_option, "The trace's agent (same as the positional)");
   why->add_option("--step", why_args->step, "Step index (default: the most fragile step)");
   why->add_option("--fragile", why_args->fragile, "How many fragile steps to list (default 10)");

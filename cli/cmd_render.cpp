@@ -11,6 +11,8 @@
 #include "cli/command.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/util/json_config.hpp"
+#include "explain/program_formula.hpp"
+#include "explain/prune.hpp"
 #include "explain/stats.hpp"
 #include "explain/trace.hpp"
 #include "explain/trace_json.hpp"
@@ -103,9 +105,48 @@ render::GraphUsage usage_from_stats(const std::string& path, const tpg::Agent& a
 // --- commands ---------------------------------------------------------------------------------
 
 struct DotOptions {
-  std::string agent, output, trace, stats, subgraph = "reachable";
+  std::string agent, output, trace, stats, subgraph;  // subgraph empty: what decided (below)
   std::optional<std::size_t> step, root;
+  bool whole = false, formulas = false;
 };
+
+// The edges exact pruning keeps, from `root`: those interval arithmetic cannot rule out, and the
+// teams they reach. What decides any decision of the agent, for a graph without a trace.
+render::GraphUsage exact_pruned_edges(const tpg::Agent& agent, std::size_t root) {
+  render::GraphUsage live;
+  for (const auto& team : agent.teams) live.edge_wins.emplace_back(team.edges.size(), 1);
+  for (const auto& [team, edge] : explain::interval_losers(agent)) live.edge_wins[team][edge] = 0;
+  if (root >= agent.roots.size()) return live;  // render/ names the bad root
+  std::vector<char> reached(agent.teams.size(), 0);
+  std::vector<std::uint32_t> queue;
+  if (agent.roots[root].is_team()) queue.push_back(agent.roots[root].index);
+  for (std::size_t i = 0; i < queue.size(); ++i) {
+    if (reached[queue[i]]) continue;
+    reached[queue[i]] = 1;
+    const auto& edges = agent.teams[queue[i]].edges;
+    for (std::size_t e = 0; e < edges.size(); ++e)
+      if (live.edge_wins[queue[i]][e] && edges[e].destination.is_team())
+        queue.push_back(edges[e].destination.index);
+  }
+  for (std::size_t t = 0; t < agent.teams.size(); ++t)
+    if (!reached[t]) std::fill(live.edge_wins[t].begin(), live.edge_wins[t].end(), 0);
+  return live;
+}
+
+// Each program's formula, for DOT labels (definitions on their own lines).
+std::vector<std::string> formula_labels(const tpg::Agent& agent) {
+  const explain::InputNames names =
+      explain::lidar_input_names(static_cast<std::size_t>(agent.observation_size));
+  std::vector<std::string> labels;
+  for (const tpg::Program& p : agent.programs) {
+    const explain::FormulaText text =
+        explain::formula_text(explain::program_formula(agent, p), names, false);
+    std::string label;
+    for (const auto& d : text.definitions) label += d.name + " = " + d.expression + "\\n";
+    labels.push_back(label + "bid = " + text.bid);
+  }
+  return labels;
+}
 
 struct RenderOptions {
   std::string trace, output, frames, size;
@@ -139,20 +180,29 @@ auto as_bad_input(const std::string& origin, F&& f) {
 int run_dot(const DotOptions& o) {
   const tpg::Agent agent = load_agent_argument(o.agent);
   render::GraphPictureOptions options;
+  if (o.whole && !o.subgraph.empty())
+    throw ConfigError("dot: give --whole or --subgraph, not both");
+  const std::string subgraph = o.whole ? "all" : o.subgraph.empty() ? "visited" : o.subgraph;
   options.subgraph =
-      as_bad_input("--subgraph", [&] { return render::parse_graph_subgraph(o.subgraph); });
+      as_bad_input("--subgraph", [&] { return render::parse_graph_subgraph(subgraph); });
   as_bad_input("-o", [&] { return render::graph_format_from_path(o.output); });
   std::size_t recorded_root = 0;  // the root the trace or the stats came from
   if (!o.stats.empty()) options.usage = usage_from_stats(o.stats, agent, recorded_root);
   if (!o.trace.empty()) {
     const explain::EpisodeTrace trace = load_checked_trace(o.trace, &agent);
-    if (o.step)
-      options.highlight = highlight_from_trace(trace, *o.step, o.trace);
-    else if (!options.usage)
-      options.usage = usage_from_trace(trace, agent);
+    if (trace.policy != explain::TracePolicy::kTpg)
+      throw ConfigError(o.trace + ": the trace of a PPO model has no graph path");
+    if (o.step) options.highlight = highlight_from_trace(trace, *o.step, o.trace);
+    // What decided the episode: the edges that won in it (the default subgraph).
+    options.visited = usage_from_trace(trace, agent);
+    if (!options.usage) options.usage = options.visited;
     recorded_root = trace.root;
   }
   options.root = o.root.value_or(recorded_root);
+  // Without an episode, what can decide at all: the exact-pruned view of the root's graph.
+  if (options.subgraph == render::GraphSubgraph::kVisited && !options.visited && !options.usage)
+    options.visited = exact_pruned_edges(agent, options.root);
+  if (o.formulas) options.program_labels = formula_labels(agent);
   as_bad_input(o.agent, [&] { render::write_graph(agent, options, o.output); });
   return kOk;
 }
@@ -185,8 +235,12 @@ void register_render_commands(CLI::App& app, Registry& registry) {
       ->check(CLI::ExistingFile);
   dot->add_option("-o,--output", d->output, "OUT.dot, OUT.svg or OUT.png")->required();
   dot->add_option("--subgraph", d->subgraph,
-                  "reachable (from --root, default), visited (needs --trace or --stats) or all")
+                  "visited (default: what decided: the edges that won in --trace or --stats, "
+                  "else the edges exact pruning keeps), reachable (from --root) or all")
       ->check(CLI::IsMember({"reachable", "visited", "all"}));
+  dot->add_flag("--whole", d->whole, "the whole graph (every team, every root)");
+  dot->add_flag("--formulas", d->formulas,
+                "label edges with their program as a formula instead of its summary");
   dot->add_option(
       "--root", d->root,
       "root index for --subgraph reachable (default: the trace's or stats' root, else 0)");

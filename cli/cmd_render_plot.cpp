@@ -1,13 +1,20 @@
 // `plot`: charts for docs and reports, as standalone SVG. `plot curves` draws learning curves
-// (core/train/learning_curve.hpp files, PPO and TPG on the same axes).
+// (core/train/learning_curve.hpp files, PPO and TPG on the same axes); `plot importance` draws
+// the global beam importance of a stats document (explain/importance.hpp) as a polar rose and a
+// beeswarm (render/importance_chart.hpp).
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "cli/command.hpp"
+#include "core/forest/config.hpp"
 #include "core/train/learning_curve.hpp"
 #include "core/util/atomic_file.hpp"
 #include "core/util/json_config.hpp"
+#include "explain/input_names.hpp"
+#include "explain/json_values.hpp"
+#include "explain/stats.hpp"
+#include "render/importance_chart.hpp"
 #include "render/line_chart.hpp"
 
 namespace tpgx::cli {
@@ -47,6 +54,60 @@ int run_plot_curves(const PlotCurvesOptions& o) {
   return kOk;
 }
 
+struct PlotImportanceOptions {
+  std::string stats, output, chart = "both", title;
+  std::size_t rows = 12;
+};
+
+// The "importance" object of a stats document (docs/trace-format.md) as the chart's input.
+render::ImportanceChartInput importance_from_stats(const std::string& path) {
+  const nlohmann::json doc = load_json_file(path);
+  const explain::JsonReader r(doc, path);
+  if (r["format"].string() != explain::kStatsFormatName)
+    r["format"].fail(std::string("expected \"") + explain::kStatsFormatName + "\"");
+  if (r["importance"].json().is_null())
+    r["importance"].fail("the stats were collected with --no-importance; run stats without it");
+  const forest::ForestConfig env =
+      forest::forest_config_from_json(r["env"].json(), path + " (field 'env')");
+  const explain::JsonReader m = r["importance"];
+  const explain::JsonReader beams = m["beams"];
+  const std::size_t n = beams.array_size(static_cast<std::size_t>(env.n_lidar_beams));
+  const explain::InputNames names = explain::lidar_input_names(n);
+  render::ImportanceChartInput in;
+  in.decisions = m["decisions"].uint64();
+  in.title = "Beam importance over " + std::to_string(in.decisions) + " decisions";
+  for (std::size_t b = 0; b < n; ++b) {
+    const explain::JsonReader beam = beams.at(b);
+    if (beam["beam"].uint64() != b) beam["beam"].fail("expected " + std::to_string(b));
+    in.labels.push_back(names.label(b));
+    in.mean_abs.push_back(beam["mean_abs_shapley"].number());
+    in.top.push_back(beam["top_beam_decisions"].uint64());
+    const explain::JsonReader samples = beam["samples"];
+    auto& out = in.samples.emplace_back();
+    for (std::size_t k = 0; k < samples.array_size(); ++k) {
+      const explain::JsonReader sample = samples.at(k);
+      sample.array_size(2);
+      out.emplace_back(sample.at(0).number(), sample.at(1).number());
+    }
+  }
+  return in;
+}
+
+int run_plot_importance(const PlotImportanceOptions& o) {
+  render::ImportanceChartInput in = importance_from_stats(o.stats);
+  if (!o.title.empty()) in.title = o.title;
+  std::string svg;
+  if (o.chart == "rose")
+    svg = render::importance_rose_svg(in);
+  else if (o.chart == "beeswarm")
+    svg = render::importance_beeswarm_svg(in, o.rows);
+  else
+    svg = render::importance_svg(in);
+  write_file_atomic(o.output, svg);
+  std::cerr << "wrote " << o.output << "\n";
+  return kOk;
+}
+
 void register_plot_commands(CLI::App& app, Registry& registry) {
   CLI::App* plot = command_family(app, "plot", "Charts as standalone SVG files");
   auto c = std::make_shared<PlotCurvesOptions>();
@@ -60,6 +121,21 @@ void register_plot_commands(CLI::App& app, Registry& registry) {
   curves->add_option("-o,--output", c->output, "SVG file to write")->required();
   curves->add_option("--title", c->title, "chart title");
   curves->add_flag("--linear-x", c->linear_x, "linear step axis (default: log10)");
+
+  auto m = std::make_shared<PlotImportanceOptions>();
+  CLI::App* importance = registry.add(
+      *plot, "importance",
+      "Global beam importance of a stats document (stats --json / -o): a polar rose of mean "
+      "|Shapley| per beam and a beeswarm of each decision's contribution",
+      [m] { return run_plot_importance(*m); });
+  importance->add_option("STATS", m->stats, "stats JSON document (tpg-explain stats -o FILE)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  importance->add_option("-o,--output", m->output, "SVG file to write")->required();
+  importance->add_option("--chart", m->chart, "rose, beeswarm or both (default)")
+      ->check(CLI::IsMember({"rose", "beeswarm", "both"}));
+  importance->add_option("--rows", m->rows, "beams in the beeswarm (default 12)");
+  importance->add_option("--title", m->title, "chart title");
 }
 
 const CommandRegistrar kReg(65, register_plot_commands);

@@ -2,11 +2,14 @@
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
 #include "core/forest/config.hpp"
+#include "core/ppo/model.hpp"
+#include "core/util/csv.hpp"
 #include "core/util/json_config.hpp"
 #include "explain/stats.hpp"
 #include "webview/report.hpp"
@@ -15,18 +18,44 @@ namespace tpgx::cli {
 namespace {
 
 struct ReportArgs {
-  std::string agent, env, output, stats_seeds;
+  std::string agent, env, output, stats_seeds, compare, observations;
   webview::ReportOptions options;
 };
 
-int run_report(ReportArgs a) {
-  const auto start = std::chrono::steady_clock::now();
-  const tpg::Agent agent = load_agent_argument(a.agent);
+webview::ReportFiles build(ReportArgs& a) {
+  a.options.agent_origin = a.agent;
+  if (!a.observations.empty()) {
+    if (!a.env.empty() || !a.compare.empty() || !a.stats_seeds.empty())
+      throw ConfigError(
+          "report --observations: --env, --compare and --stats-seeds need the simulator");
+    const ObservationTable table = read_observation_csv(a.observations);
+    const tpg::Agent agent = load_agent_for_observations(a.agent, table.width);
+    return webview::build_observation_report(agent, table, a.options);
+  }
+  if (a.env.empty()) throw ConfigError("report: --env ENV.json is required (or --observations)");
   const forest::ForestConfig config = forest::load_forest_config(a.env);
   if (!a.stats_seeds.empty())
     a.options.stats_seeds = parse_seed_range(a.stats_seeds, "--stats-seeds");
-  a.options.agent_origin = a.agent;
-  const webview::ReportFiles report = webview::write_report(agent, config, a.options, a.output);
+  if (ppo::is_model_file(a.agent)) {
+    if (!a.compare.empty()) throw ConfigError("report --compare takes a TPG agent first");
+    return webview::build_ppo_report(ppo::load_model(a.agent), config, a.options);
+  }
+  const tpg::Agent agent = load_agent_argument(a.agent);
+  std::optional<ppo::PpoModel> model;
+  if (!a.compare.empty()) {
+    if (!ppo::is_model_file(a.compare))
+      throw ConfigError(a.compare + ": --compare takes a PPO model file (docs/ppo.md)");
+    model.emplace(ppo::load_model(a.compare));
+    a.options.compare = &*model;
+    a.options.compare_origin = a.compare;
+  }
+  return webview::build_report(agent, config, a.options);
+}
+
+int run_report(ReportArgs a) {
+  const auto start = std::chrono::steady_clock::now();
+  const webview::ReportFiles report = build(a);
+  webview::write_report_files(report, a.output);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cerr << "report: " << report.steps << " steps, attribution for " << report.explained_steps
@@ -40,11 +69,24 @@ void register_report_commands(CLI::App& app, Registry& registry) {
   CLI::App* report = registry.add(
       app, "report", "Write an HTML report of one episode (a directory that opens offline)",
       [a] { return run_report(*a); });
-  report->add_option("agent", a->agent, "Agent (.json, or a GEGELATI .dot file)")
+  report
+      ->add_option("agent", a->agent,
+                   "Agent (.json, or a GEGELATI .dot file), or a PPO model (.json)")
       ->required()
       ->check(CLI::ExistingFile);
-  report->add_option("--env", a->env, "Environment config (JSON)")
-      ->required()
+  report->add_option("--env", a->env, "Environment config (JSON)")->check(CLI::ExistingFile);
+  report
+      ->add_option("--compare", a->compare,
+                   "PPO model: on the TPG agent's episode, what it would do at each step and "
+                   "why (Integrated Gradients and sampled Shapley values)")
+      ->check(CLI::ExistingFile);
+  report->add_option("--ppo-shapley-steps", a->options.ppo_shapley_steps,
+                     "PPO Shapley values for the fragile steps and N evenly spaced ones "
+                     "(default 100; Integrated Gradients are computed for every step)");
+  report
+      ->add_option("--observations", a->observations,
+                   "OBS.csv: a report of the agent's decisions on recorded observations of any "
+                   "environment (one row per step), without --env")
       ->check(CLI::ExistingFile);
   report->add_option("--seed", a->options.seed, "Forest seed (default 0)");
   report->add_option("--root", a->options.root, "Root index (default 0)");

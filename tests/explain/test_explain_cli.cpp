@@ -3,6 +3,9 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -10,6 +13,8 @@
 #include "core/tpg/agent_file.hpp"
 #include "core/util/atomic_file.hpp"
 #include "core/util/json_config.hpp"
+#include "explain/answer.hpp"
+#include "explain/json_values.hpp"
 #include "explain/trace_json.hpp"
 #include "tests/explain/explain_testing.hpp"
 
@@ -151,6 +156,215 @@ TEST_F(ExplainCli, WhyJson) {
   r = run_cli(dir_, "why " + quoted(trace_) + " " + quoted(agent_));
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.out.find("most fragile steps"), std::string::npos) << r.out;
+}
+
+// Every number of the answer paragraph is a number of the why document's tables.
+TEST_F(ExplainCli, AnswerParagraphIsMadeOfTheTablesNumbers) {
+  ASSERT_EQ(run_cli(dir_, trace_cmd()).code, 0);
+  const EpisodeTrace trace = load_trace(trace_);
+  std::size_t checked_flips = 0, checked_beams = 0;
+  for (std::size_t step = 0; step < trace.steps.size() && step < 12; ++step) {
+    const std::string args =
+        "why " + quoted(trace_) + " " + quoted(agent_) + " --step " + std::to_string(step);
+    CliRun json_run = run_cli(dir_, args + " --json");
+    ASSERT_EQ(json_run.code, 0) << json_run.err;
+    const nlohmann::json why = parse_json_text(json_run.out, "stdout");
+    const nlohmann::json& answer = why["answer"];
+    const std::string text = answer["text"];
+    // The text output starts with the same paragraph.
+    CliRun text_run = run_cli(dir_, args);
+    ASSERT_EQ(text_run.code, 0);
+    EXPECT_EQ(text_run.out.rfind(text + "\n\n", 0), 0u) << text_run.out.substr(0, 400);
+    EXPECT_EQ(text.rfind("Step " + std::to_string(step) + ": action " +
+                             std::to_string(why["action"]["id"].get<int>()),
+                         0),
+              0u)
+        << text;
+    if (why["path"].empty()) continue;
+    const nlohmann::json& last = why["path"].back();
+    EXPECT_EQ(answer["team"], last["team"]);
+    EXPECT_EQ(answer["edge"], last["winner"]);
+    EXPECT_EQ(answer["margin"], last["margin"]);
+    EXPECT_EQ(answer["bid"], last["edges"][last["winner"].get<std::size_t>()]["ranked_bid"]);
+    EXPECT_NE(text.find("T" + std::to_string(last["team"].get<int>()) + " picked it"),
+              std::string::npos)
+        << text;
+    if (!answer["runner_up"].is_null()) {
+      const double margin = JsonReader(answer["margin"], "answer").number();
+      EXPECT_NE(text.find("a margin of " + answer_number(margin)), std::string::npos) << text;
+    }
+    // The top beams: the largest |Shapley| of the read beams, with their values.
+    std::vector<std::pair<double, int>> ranked;
+    for (const auto& b : why["read_beams"]) {
+      const double phi = JsonReader(b["shapley"], "shapley").number();
+      if (phi != 0) ranked.emplace_back(-std::abs(phi), b["beam"].get<int>());
+    }
+    std::stable_sort(ranked.begin(), ranked.end(),
+                     [](const auto& x, const auto& y) { return x.first < y.first; });
+    ASSERT_EQ(answer["top_beams"].size(), std::min<std::size_t>(ranked.size(), 3));
+    for (std::size_t i = 0; i < answer["top_beams"].size(); ++i) {
+      const nlohmann::json& top = answer["top_beams"][i];
+      EXPECT_EQ(top["beam"], ranked[i].second);
+      for (const auto& b : why["read_beams"])
+        if (b["beam"] == top["beam"]) {
+          EXPECT_EQ(top["shapley"], b["shapley"]);
+          EXPECT_EQ(top["value"], b["value"]);
+          EXPECT_NE(text.find(b["name"].get<std::string>()), std::string::npos) << text;
+        }
+      char shapley[32];
+      std::snprintf(shapley, sizeof shapley, "%+.3g", JsonReader(top["shapley"], "s").number());
+      EXPECT_NE(text.find(shapley), std::string::npos) << shapley << " in " << text;
+      ++checked_beams;
+    }
+    // The nearest flip: the confirmed crossing closest to its beam's value.
+    double best = INFINITY;
+    nlohmann::json nearest;
+    for (const auto& t : why["thresholds"])
+      for (const auto& c : t["crossings"]) {
+        const double d = std::abs(JsonReader(c["threshold"], "t").number() -
+                                  JsonReader(t["value"], "v").number());
+        if (d < best) {
+          best = d;
+          nearest = {{"beam", t["beam"]}, {"threshold", c["threshold"]}, {"new", c["new_action"]}};
+        }
+      }
+    if (nearest.is_null()) {
+      EXPECT_TRUE(answer["nearest_flip"].is_null());
+    } else {
+      ASSERT_FALSE(answer["nearest_flip"].is_null()) << text;
+      EXPECT_EQ(answer["nearest_flip"]["beam"], nearest["beam"]);
+      EXPECT_EQ(answer["nearest_flip"]["threshold"], nearest["threshold"]);
+      EXPECT_EQ(answer["nearest_flip"]["new_action"], nearest["new"]);
+      EXPECT_NE(text.find("gives action " + std::to_string(nearest["new"].get<int>())),
+                std::string::npos)
+          << text;
+      const double metres = JsonReader(answer["nearest_flip"]["threshold_distance"], "d").number();
+      EXPECT_NE(text.find(answer_metres(metres)), std::string::npos) << text;
+      ++checked_flips;
+    }
+    EXPECT_TRUE(answer["certified_radius"].is_null());
+    // Every edge carries its program as a formula.
+    for (const auto& e : last["edges"])
+      EXPECT_NE(e["formula"]["exact"].get<std::string>().find("bid = "), std::string::npos);
+  }
+  EXPECT_GT(checked_beams, 0u);
+  EXPECT_GT(checked_flips, 0u);
+}
+
+// A GEGELATI agent of another environment, explained on its own recorded observations: the
+// decisions are GEGELATI's, and the forest-only parts are said to be left out.
+TEST_F(ExplainCli, WhyOnRecordedObservationsOfTheGegelatiFixtures) {
+  TPGX_REQUIRE_GEGELATI_FIXTURES();
+  const fs::path fixtures = tpgx::testing::gegelati_fixture_dir();
+  const fs::path observations = fixtures / "observations.csv";
+  const auto expected_best = tpgx::testing::read_csv_rows(fixtures / "expected_best.csv");
+  const auto expected_full = tpgx::testing::read_csv_rows(fixtures / "expected_full.csv");
+  for (int row : {0, 7, 123, 499}) {
+    CliRun r =
+        run_cli(dir_, "why " + quoted(fixtures / "gegelati_best.dot") + " --observations " +
+                          quoted(observations) + " --row " + std::to_string(row) + " --json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json why = parse_json_text(r.out, "stdout");
+    EXPECT_EQ(why["source"], "observations");
+    EXPECT_EQ(why["step"], row);
+    EXPECT_EQ(std::to_string(why["action"]["id"].get<int>()),
+              expected_best[static_cast<std::size_t>(row)][2]);
+    EXPECT_TRUE(why["attribution"].is_object());
+    EXPECT_EQ(why["answer"]["text"].get<std::string>().rfind("Step " + std::to_string(row), 0), 0u);
+    for (const auto& b : why["read_beams"]) EXPECT_TRUE(b["distance"].is_null());
+  }
+  // Another root of the full graph.
+  const int root = 3, row = 42;
+  std::string expected_action;
+  for (const auto& cells : expected_full)
+    if (cells[0] == std::to_string(root) && cells[1] == std::to_string(row))
+      expected_action = cells[2];
+  ASSERT_FALSE(expected_action.empty());
+  CliRun r = run_cli(dir_, "why " + quoted(fixtures / "gegelati_full.dot") + " --observations " +
+                               quoted(observations) + " --row " + std::to_string(row) + " --root " +
+                               std::to_string(root) + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(std::to_string(parse_json_text(r.out, "stdout")["action"]["id"].get<int>()),
+            expected_action);
+  r = run_cli(dir_, "why " + quoted(fixtures / "gegelati_best.dot") + " --observations " +
+                        quoted(observations) + " --row 3");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("left out"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("bid = "), std::string::npos) << r.out;
+  r = run_cli(dir_, "why " + quoted(fixtures / "gegelati_best.dot") + " --observations " +
+                        quoted(observations) + " --row 500");
+  EXPECT_EQ(r.code, 2) << r.err;
+}
+
+// A PPO model through trace, trace --verify and why.
+TEST_F(ExplainCli, PpoModelTraceVerifyAndWhy) {
+  const fs::path model = fs::path(TPGX_SOURCE_DIR) / "examples/agents/ppo_static50.json";
+  const fs::path ppo_trace = dir_ / "ppo_trace.json";
+  CliRun r = run_cli(dir_, "trace " + quoted(model) + " --env " + quoted(env_file()) +
+                               " --seed 1 -o " + quoted(ppo_trace));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(load_json_file(ppo_trace)["policy"], "ppo");
+  r = run_cli(dir_, "trace --verify " + quoted(ppo_trace) + " " + quoted(model));
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("identical"), std::string::npos);
+  r = run_cli(dir_, "trace --verify " + quoted(ppo_trace) + " " + quoted(agent_));
+  EXPECT_EQ(r.code, 2) << r.out;
+  r = run_cli(dir_, "why " + quoted(ppo_trace) + " " + quoted(model) + " --step 5 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json why = parse_json_text(r.out, "stdout");
+  EXPECT_EQ(why["policy"], "ppo");
+  EXPECT_TRUE(why["attribution"]["integrated_gradients"]["within_tolerance"]);
+  EXPECT_EQ(why["attribution"]["integrated_gradients"]["values"].size(), 72u);
+  EXPECT_EQ(why["attribution"]["shapley"]["values"].size(), 72u);
+  EXPECT_EQ(why["answer"]["action"], why["action"]["id"]);
+  r = run_cli(dir_, "why " + quoted(ppo_trace) + " " + quoted(model) + " --step 5");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("completeness error"), std::string::npos) << r.out;
+}
+
+// stats' global importance, drawn by plot importance; dot's default graph and its formulas.
+TEST_F(ExplainCli, ImportancePlotAndDefaultGraph) {
+  const fs::path stats = dir_ / "stats.json", svg = dir_ / "importance.svg";
+  CliRun r = run_cli(dir_, "stats " + quoted(agent_) + " --env " + quoted(env_file()) +
+                               " --seeds 0..2 -o " + quoted(stats));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("global importance"), std::string::npos) << r.out;
+  const nlohmann::json doc = load_json_file(stats);
+  const nlohmann::json& m = doc["importance"];
+  ASSERT_TRUE(m.is_object());
+  EXPECT_EQ(m["decisions"], doc["decisions"]);
+  std::uint64_t tops = 0;
+  for (const auto& b : m["beams"]) tops += b["top_beam_decisions"].get<std::uint64_t>();
+  EXPECT_EQ(tops, m["decisions_with_players"]);
+  r = run_cli(dir_, "plot importance " + quoted(stats) + " -o " + quoted(svg));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string picture = read_file(svg);
+  EXPECT_EQ(picture.rfind("<svg", 0), 0u);
+  EXPECT_NE(picture.find("<path"), std::string::npos);    // rose wedges
+  EXPECT_NE(picture.find("<circle"), std::string::npos);  // beeswarm dots
+  r = run_cli(dir_, "stats " + quoted(agent_) + " --env " + quoted(env_file()) +
+                        " --seeds 0..0 --no-importance -o " + quoted(stats));
+  ASSERT_EQ(r.code, 0);
+  r = run_cli(dir_, "plot importance " + quoted(stats) + " -o " + quoted(svg));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("no-importance"), std::string::npos) << r.err;
+
+  ASSERT_EQ(run_cli(dir_, trace_cmd()).code, 0);
+  const fs::path small = dir_ / "small.dot", whole = dir_ / "whole.dot", formulas = dir_ / "f.dot";
+  ASSERT_EQ(
+      run_cli(dir_, "dot " + quoted(agent_) + " --trace " + quoted(trace_) + " -o " + quoted(small))
+          .code,
+      0);
+  ASSERT_EQ(run_cli(dir_, "dot " + quoted(agent_) + " --whole -o " + quoted(whole)).code, 0);
+  ASSERT_EQ(run_cli(dir_, "dot " + quoted(agent_) + " --formulas -o " + quoted(formulas)).code, 0);
+  const auto count = [](const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+      ++n;
+    return n;
+  };
+  EXPECT_LE(count(read_file(small), " -> "), count(read_file(whole), " -> "));
+  EXPECT_NE(read_file(formulas).find("bid = "), std::string::npos);
 }
 
 }  // namespace
