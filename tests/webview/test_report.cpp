@@ -30,6 +30,7 @@ namespace {
 
 using namespace tpgx;
 using nlohmann::json;
+using webview::base64_decode;
 
 const std::string kHostile = "</script><img src=x onerror=alert(1)>";
 
