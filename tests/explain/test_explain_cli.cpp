@@ -87,7 +87,8 @@ TEST_F(ExplainCli, VerifyNamesTheFirstDifference) {
   EXPECT_NE(r.out.find("step 1, field path[0].winner"), std::string::npos) << r.out;
 
   doc = load_json_file(trace_);
-  doc["steps"][0]["observation"][5] = 0.123;
+  // Version 2 carries the distances; the observation is derived from them on reading.
+  doc["steps"][0]["distances"][5] = 0.123;
   write_file_atomic(tampered, doc.dump());
   r = run_cli(dir_, "trace --verify " + quoted(tampered) + " " + quoted(agent_));
   EXPECT_EQ(r.code, 1);
@@ -159,13 +160,21 @@ TEST_F(ExplainCli, WhyJson) {
 }
 
 // Every number of the answer paragraph is a number of the why document's tables.
+// The bundled static50 agent, whose decisions read beams that see obstacles (a random agent's
+// first steps often read only beams at the baseline: no Shapley value, no flip to check).
 TEST_F(ExplainCli, AnswerParagraphIsMadeOfTheTablesNumbers) {
-  ASSERT_EQ(run_cli(dir_, trace_cmd()).code, 0);
+  const fs::path agent = fs::path(TPGX_SOURCE_DIR) / "examples/agents/static50.json";
+  ASSERT_EQ(run_cli(dir_, "trace " + quoted(agent) + " --env " + quoted(env_file()) +
+                              " --seed 0 -o " + quoted(trace_))
+                .code,
+            0);
   const EpisodeTrace trace = load_trace(trace_);
   std::size_t checked_flips = 0, checked_beams = 0;
-  for (std::size_t step = 0; step < trace.steps.size() && step < 12; ++step) {
+  constexpr std::size_t kSteps = 12;
+  for (std::size_t i = 0; i < kSteps; ++i) {
+    const std::size_t step = i * (trace.steps.size() - 1) / (kSteps - 1);
     const std::string args =
-        "why " + quoted(trace_) + " " + quoted(agent_) + " --step " + std::to_string(step);
+        "why " + quoted(trace_) + " " + quoted(agent) + " --step " + std::to_string(step);
     CliRun json_run = run_cli(dir_, args + " --json");
     ASSERT_EQ(json_run.code, 0) << json_run.err;
     const nlohmann::json why = parse_json_text(json_run.out, "stdout");
@@ -325,8 +334,10 @@ TEST_F(ExplainCli, PpoModelTraceVerifyAndWhy) {
 // stats' global importance, drawn by plot importance; dot's default graph and its formulas.
 TEST_F(ExplainCli, ImportancePlotAndDefaultGraph) {
   const fs::path stats = dir_ / "stats.json", svg = dir_ / "importance.svg";
-  CliRun r = run_cli(dir_, "stats " + quoted(agent_) + " --env " + quoted(env_file()) +
-                               " --seeds 0..2 -o " + quoted(stats));
+  // The bundled agent: its decisions read beams that see obstacles, so beams have importance.
+  const fs::path bundled = fs::path(TPGX_SOURCE_DIR) / "examples/agents/static50.json";
+  CliRun r = run_cli(dir_, "stats " + quoted(bundled) + " --env " + quoted(env_file()) +
+                               " --seeds 0..0 -o " + quoted(stats));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("global importance"), std::string::npos) << r.out;
   const nlohmann::json doc = load_json_file(stats);
