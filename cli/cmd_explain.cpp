@@ -396,9 +396,11 @@ std::string ppo_why_text(const EpisodeTrace& t, std::size_t step, const PpoAttri
       << "; logit margin F(x) = " << num(a.value) << ", F(baseline) = " << num(a.value_baseline)
       << "\n";
   out << "attribution of " << kPpoAttributedQuantity << "\n";
-  out << "Integrated Gradients: " << a.ig_points << " points, completeness error "
-      << num(a.ig_completeness_error) << " (tolerance " << num(a.ig_tolerance) << ", "
-      << (a.ig_within_tolerance ? "met" : "NOT met") << ")\n";
+  out << "Integrated Gradients: "
+      << (a.ig_exact ? "exact over " + std::to_string(a.ig_regions) + " linear regions"
+                     : std::to_string(a.ig_points) + " points")
+      << ", completeness error " << num(a.ig_completeness_error) << " (tolerance "
+      << num(a.ig_tolerance) << ", " << (a.ig_within_tolerance ? "met" : "NOT met") << ")\n";
   if (a.has_shapley)
     out << "Shapley values: " << a.permutations << " antithetic permutations over " << a.players
         << " beams not at 1.0 (seed " << a.sampling_seed << ")\n";

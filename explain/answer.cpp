@@ -279,8 +279,11 @@ PpoAnswer ppo_answer(const EpisodeTrace& trace, std::size_t step, const PpoAttri
     t += " No beam differs from the baseline: every attribution is 0.";
   } else {
     t += " By Integrated Gradients the beams that matter most are " + beam_list(names, p.top_ig) +
-         " (completeness error " + answer_number(p.completeness_error) + " over " +
-         std::to_string(p.ig_points) + " points).";
+         " (completeness error " + answer_number(p.completeness_error) +
+         (a.ig_exact
+              ? ", integrated exactly over " + std::to_string(a.ig_regions) + " linear regions"
+              : " over " + std::to_string(p.ig_points) + " points") +
+         ").";
     if (p.has_shapley && !p.top_shapley.empty())
       t += " Sampled Shapley values: " + beam_list(names, p.top_shapley) + ".";
   }

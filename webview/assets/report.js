@@ -605,7 +605,9 @@
       return;
     }
     const [, points, error, tolerance, hasShapley, permutations] = ppo.attributed[i];
-    status.appendChild(el('span', ' Integrated Gradients over ' + points + ' points, completeness error ' +
+    // 0 points: integrated exactly, region by region (a ReLU network).
+    status.appendChild(el('span', ' Integrated Gradients ' + (points === 0 ? 'integrated exactly' :
+      'over ' + points + ' points') + ', completeness error ' +
       fmt(error) + ' (tolerance ' + fmt(tolerance) + ')' + (hasShapley ? '; Shapley values sampled over ' +
       permutations + ' permutations (± standard error).' : '; no Shapley values at this step (see --ppo-shapley-steps).')));
     const n = beamCount;

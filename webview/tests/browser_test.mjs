@@ -329,7 +329,8 @@ async function main() {
 
     // Recorded observations: no forest, and the page says what it leaves out.
     if (haveObservations) {
-      const obs = await openReport(context, observationDir, '#step=3');
+      // Step 0 is always explained (the evenly spaced steps start there).
+      const obs = await openReport(context, observationDir, '#step=0');
       const seenObs = await obs.page.evaluate(() => ({
         notes: document.getElementById('notes').textContent,
         lidar: document.getElementById('lidar-section').textContent,
@@ -338,7 +339,7 @@ async function main() {
       }));
       check(/left out/.test(seenObs.notes), `observation report notes: "${seenObs.notes}"`);
       check(/No LiDAR/.test(seenObs.lidar), 'the observation report does not say the LiDAR fan is left out');
-      check(/^Step 3: action /.test(seenObs.answer), `observation report answer: "${seenObs.answer}"`);
+      check(/^Step 0: action /.test(seenObs.answer), `observation report answer: "${seenObs.answer}"`);
       check(seenObs.tables > 0, 'the observation report shows no bid table');
       checkClean(obs.problems, 'observation report');
     }
