@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "core/forest/config.hpp"
+#include "core/ppo/model.hpp"
 #include "core/tpg/agent.hpp"
+#include "core/util/csv.hpp"
 #include "explain/stats.hpp"
 
 namespace tpgx::webview {
@@ -29,6 +31,12 @@ struct ReportOptions {
   // write_report replaces a directory holding anything but a previous report's files only when
   // set (--force): it never deletes what it did not write unless asked.
   bool replace_foreign = false;
+  // report --compare: what this PPO model would do at each step of the TPG agent's episode, and
+  // why (Integrated Gradients at every step, sampled Shapley values at `ppo_shapley_steps`
+  // steps: the fragile ones and evenly spaced ones).
+  const ppo::PpoModel* compare = nullptr;
+  std::string compare_origin;
+  std::size_t ppo_shapley_steps = 100;
 };
 
 // The report's files, in writing order (name relative to the directory, content).
@@ -44,9 +52,25 @@ struct ReportFiles {
 ReportFiles build_report(const tpg::Agent& agent, const forest::ForestConfig& config,
                          const ReportOptions& options);
 
-// build_report written to `dir` through write_directory_atomic (a reader never sees half a
-// report). Returns the files written. Throws tpgx::ConfigError, before any work, when `dir`
-// holds other files than a report's (unless options.replace_foreign).
+// The report of a PPO model's episode (no graph: a network has no teams): its actions, logit
+// margins, Integrated Gradients at every step and Shapley values at `ppo_shapley_steps` steps.
+ReportFiles build_ppo_report(const ppo::PpoModel& model, const forest::ForestConfig& config,
+                             const ReportOptions& options);
+
+// The report of an agent's decisions on recorded observations of any environment (one step per
+// row): graph, bids, formulas, attribution and answers; no trajectory, LiDAR fan or usage
+// statistics (they need the simulator), which the page says.
+ReportFiles build_observation_report(const tpg::Agent& agent, const ObservationTable& table,
+                                     const ReportOptions& options);
+
+// Throws tpgx::ConfigError when `dir` holds anything but a previous report's files (replacing
+// it would delete what no report wrote): call it before any work unless the user said --force.
+void check_report_directory(const std::filesystem::path& dir);
+
+// Writes `report` to `dir` through write_directory_atomic (a reader never sees half a report).
+void write_report_files(const ReportFiles& report, const std::filesystem::path& dir);
+// build_report written to `dir` (checked first by check_report_directory unless
+// options.replace_foreign). Returns the files written.
 ReportFiles write_report(const tpg::Agent& agent, const forest::ForestConfig& config,
                          const ReportOptions& options, const std::filesystem::path& dir);
 
