@@ -1,7 +1,9 @@
 #include "cli/agent_input.hpp"
 
+#include <cstdio>
 #include <filesystem>
 
+#include "cli/ppo_commands.hpp"
 #include "core/forest/actions.hpp"
 #include "core/forest/config.hpp"
 #include "core/ppo/model.hpp"
@@ -25,6 +27,34 @@ tpg::Agent load_agent_argument(const std::string& path) {
                       "\"); this command takes TPG agents only. PPO models work with eval "
                       "(and train --algo ppo); docs/ppo.md");
   return tpg::load_agent(path);
+}
+
+tpg::Agent load_trace_agent(const std::string& path, const explain::EpisodeTrace& trace) {
+  tpg::Agent agent = load_agent_argument(path);
+  const std::string hash = tpg::agent_hash(agent);
+  if (hash != trace.agent_hash)
+    throw ConfigError(path + ": agent hash " + hash + " is not the trace's (" + trace.agent_hash +
+                      ")");
+  return agent;
+}
+
+std::string short_number(double value) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", value);
+  return buf;
+}
+
+train::PolicyFactory policy_argument(const std::string& path, const forest::ForestConfig& env,
+                                     const std::string& env_name, int root) {
+  if (is_ppo_model_file(path)) return ppo_policy_from_file(path);
+  const tpg::Agent agent = load_agent_argument(path);
+  if (agent.observation_size != env.n_lidar_beams)
+    throw tpgx::ConfigError(path + ": the agent reads " + std::to_string(agent.observation_size) +
+                            " values but " + env_name + " has " +
+                            std::to_string(env.n_lidar_beams) + " beams");
+  if (root < 0 || static_cast<std::size_t>(root) >= agent.roots.size())
+    throw tpgx::ConfigError("--root: " + std::to_string(root) + " does not exist");
+  return train::agent_policy(agent, static_cast<std::size_t>(root));
 }
 
 }  // namespace tpgx::cli

@@ -190,27 +190,16 @@ struct EvalOptions {
   std::string agent, env, seeds = "0..99", episodes_csv;
   int root = 0, threads = 0;
   bool json = false;
+  forest::LidarNoise noise;  // --lidar-noise, --dropout, --noise-seed
 };
-
-// The policy of AGENT: a PPO model file (greedy) or a TPG agent's root.
-train::PolicyFactory eval_policy(const EvalOptions& o, const forest::ForestConfig& env) {
-  if (is_ppo_model_file(o.agent)) return ppo_policy_from_file(o.agent);
-  const tpg::Agent agent = load_agent_argument(o.agent);
-  if (agent.observation_size != env.n_lidar_beams)
-    throw tpgx::ConfigError(o.agent + ": the agent reads " +
-                            std::to_string(agent.observation_size) + " values but " + o.env +
-                            " has " + std::to_string(env.n_lidar_beams) + " beams");
-  if (o.root < 0 || static_cast<std::size_t>(o.root) >= agent.roots.size())
-    throw tpgx::ConfigError("--root: " + std::to_string(o.root) + " does not exist");
-  return train::agent_policy(agent, static_cast<std::size_t>(o.root));
-}
 
 int run_eval(const EvalOptions& o) {
   const forest::ForestConfig env = forest::load_forest_config(o.env);
   const SeedRange seeds = parse_seed_range(o.seeds, "--seeds");
   const int threads = worker_threads(o.threads);
-  const train::EvalSummary s =
-      train::evaluate(env, seeds.first, seeds.last, eval_policy(o, env), threads);
+  forest::validate_lidar_noise(o.noise);
+  const train::EvalSummary s = train::evaluate(
+      env, seeds.first, seeds.last, policy_argument(o.agent, env, o.env, o.root), threads, o.noise);
   if (!o.episodes_csv.empty()) {
     std::ostringstream csv;
     csv << "seed,outcome,final_y,steps,tpg_score\n";
@@ -224,12 +213,17 @@ int run_eval(const EvalOptions& o) {
     j["agent"] = o.agent;
     j["env"] = o.env;
     j["seeds"] = {seeds.first, seeds.last};
+    j["lidar_noise"] = {
+        {"sigma", o.noise.sigma}, {"dropout", o.noise.dropout}, {"seed", o.noise.seed}};
     std::cout << j.dump(1) << "\n";
     return kOk;
   }
   std::printf("episodes: %zu (seeds %llu..%llu)\n", s.episodes.size(),
               static_cast<unsigned long long>(seeds.first),
               static_cast<unsigned long long>(seeds.last));
+  if (o.noise.active())
+    std::printf("lidar noise: sigma %g m, dropout %g, noise seed %llu\n", o.noise.sigma,
+                o.noise.dropout, static_cast<unsigned long long>(o.noise.seed));
   std::printf("goals: %d collisions: %d truncations: %d\n", s.goals, s.collisions, s.truncations);
   std::printf("accuracy: %.1f%% distance: %.2f m\n", 100.0 * s.accuracy, s.mean_final_y);
   return kOk;
@@ -285,6 +279,12 @@ void register_train_commands(CLI::App& app, Registry& registry) {
   eval->add_option("--threads", e->threads, "threads (default: all cores)");
   eval->add_option("--episodes-csv", e->episodes_csv, "write one line per episode");
   eval->add_flag("--json", e->json, "JSON output");
+  eval->add_option("--lidar-noise", e->noise.sigma,
+                   "Gaussian noise (standard deviation, m) on every beam's distance, clipped to "
+                   "[0, range]; deterministic per seed (default 0)");
+  eval->add_option("--dropout", e->noise.dropout,
+                   "probability that a beam reads nothing in range, per beam and step (default 0)");
+  eval->add_option("--noise-seed", e->noise.seed, "seed of the noise streams (default 0)");
 }
 
 const CommandRegistrar kReg(30, register_train_commands);

@@ -5,6 +5,7 @@ add_library(tpgx_forest STATIC
   env.cpp
   forest.cpp
   lidar.cpp
+  lidar_noise.cpp
   random_rollout.cpp)
 target_include_directories(tpgx_forest PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tpgx_forest PUBLIC tpgx_util)

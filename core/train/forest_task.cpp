@@ -18,12 +18,14 @@ tpg::EnvironmentFactory forest_environment_factory(const forest::ForestConfig& c
   return [config] { return std::make_unique<ForestLearningEnvironment>(config); };
 }
 
-EpisodeResult run_episode(forest::ForestEnv& env, std::uint64_t seed, const Policy& policy) {
+EpisodeResult run_episode(forest::ForestEnv& env, std::uint64_t seed, const Policy& policy,
+                          forest::NoisyLidar* noise) {
   env.reset(seed);
+  if (noise) noise->reset(seed);
   EpisodeResult r;
   r.seed = seed;
   while (!env.done()) {
-    env.step(policy(env.observation()));
+    env.step(policy(noise ? noise->observe(env.lidar_distances()) : env.observation()));
     r.ppo_return += env.last_ppo_reward();
   }
   r.outcome = env.outcome();
@@ -34,7 +36,8 @@ EpisodeResult run_episode(forest::ForestEnv& env, std::uint64_t seed, const Poli
 }
 
 EvalSummary evaluate(const forest::ForestConfig& config, std::uint64_t first, std::uint64_t last,
-                     const PolicyFactory& make_policy, int threads) {
+                     const PolicyFactory& make_policy, int threads,
+                     const forest::LidarNoise& noise) {
   if (last < first) throw std::invalid_argument("empty seed range");
   EvalSummary s;
   s.episodes.resize(static_cast<std::size_t>(last - first + 1));
@@ -42,8 +45,10 @@ EvalSummary evaluate(const forest::ForestConfig& config, std::uint64_t first, st
   auto worker = [&] {
     forest::ForestEnv env(config);
     const Policy policy = make_policy();
+    forest::NoisyLidar noisy(noise, config.n_lidar_beams, config.lidar_range);
+    forest::NoisyLidar* seen = noise.active() ? &noisy : nullptr;
     for (std::size_t i = next++; i < s.episodes.size(); i = next++)
-      s.episodes[i] = run_episode(env, first + i, policy);
+      s.episodes[i] = run_episode(env, first + i, policy, seen);
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);

@@ -11,6 +11,7 @@
 
 #include "core/forest/config.hpp"
 #include "core/forest/env.hpp"
+#include "core/forest/lidar_noise.hpp"
 #include "core/tpg/agent.hpp"
 #include "core/tpg/evolution/learning_environment.hpp"
 
@@ -53,10 +54,15 @@ struct EvalSummary {
 using Policy = std::function<int(const double* observation)>;
 using PolicyFactory = std::function<Policy()>;
 
-EpisodeResult run_episode(forest::ForestEnv& env, std::uint64_t seed, const Policy& policy);
-// Episodes for seeds first..last (inclusive), on `threads` threads; results in seed order.
+// With `noise`, the policy sees the noisy observation of each scan (the episode's stream).
+EpisodeResult run_episode(forest::ForestEnv& env, std::uint64_t seed, const Policy& policy,
+                          forest::NoisyLidar* noise = nullptr);
+// Episodes for seeds first..last (inclusive), on `threads` threads; results in seed order. An
+// active `noise` perturbs what the policy sees (forest/lidar_noise.hpp), deterministically per
+// seed.
 EvalSummary evaluate(const forest::ForestConfig& config, std::uint64_t first, std::uint64_t last,
-                     const PolicyFactory& make_policy, int threads = 1);
+                     const PolicyFactory& make_policy, int threads = 1,
+                     const forest::LidarNoise& noise = {});
 // A TPG agent's policy from one of its roots.
 PolicyFactory agent_policy(const tpg::Agent& agent, std::size_t root_index = 0);
 

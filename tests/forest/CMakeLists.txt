@@ -3,6 +3,7 @@
 tpgx_add_test(test_forest
   SOURCES test_geometry.cpp test_config.cpp test_forest_generation.cpp test_lidar.cpp
           test_actions_dynamics.cpp test_env.cpp
+          test_lidar_noise.cpp
   LIBS tpgx_forest GTest::gmock)
 tpgx_add_test(test_forest_alloc SOURCES test_env_alloc.cpp LIBS tpgx_forest)
 tpgx_add_test(test_forest_cli SOURCES test_forest_cli.cpp LIBS tpgx_forest)
