@@ -22,3 +22,7 @@ target_link_libraries(tpgx_explain
 
 # Pruning with proof (docs/pruning.md): interval bounds and the prune tiers.
 target_sources(tpgx_explain PRIVATE interval_bounds.cpp prune.cpp)
+
+# Explanations that reach the outcome (docs/explain.md): counterfactual rollouts and certified
+# robustness radii.
+target_sources(tpgx_explain PRIVATE whatif.cpp robustness.cpp)

@@ -52,12 +52,59 @@ BidInterval periodic(const BidInterval& a, bool is_tan) {
   const bool nan = a.may_nan || has_infinite_end(a);  // f(+-inf) = NaN
   return is_tan ? whole(nan) : BidInterval{-1.0, 1.0, nan};
 }
+
+double widened_by(double v, int ulps, double toward) {
+  for (int i = 0; i < ulps; ++i) v = std::nextafter(v, toward);
+  return v;
+}
+
+// cos, sin or tan over [a.lo, a.hi], following the function between its critical points (the
+// extrema of cos and sin, the poles of tan, at offset + k pi). Between two of them the function
+// is monotone, so its values lie between those at the ends; libm is within an ulp of the true
+// function (glibc), so the ends are widened by 4 ulps. A critical point within a relative 1e-9
+// of the interval counts as inside (computing offset + k pi rounds), and arguments beyond 1e6
+// or intervals wider than 6 get the coarse bounds.
+BidInterval tight_periodic(tpg::Opcode op, const BidInterval& a) {
+  const bool is_tan = op == tpg::Opcode::tan;
+  if (!a.has_value() || has_infinite_end(a) || std::abs(a.lo) > 1e6 || std::abs(a.hi) > 1e6 ||
+      a.hi - a.lo > 6)
+    return periodic(a, is_tan);
+  constexpr double kPi = 3.141592653589793;
+  const double offset = op == tpg::Opcode::cos ? 0.0 : kPi / 2;
+  auto f = [op](double x) {
+    return op == tpg::Opcode::cos   ? std::cos(x)
+           : op == tpg::Opcode::sin ? std::sin(x)
+                                    : std::tan(x);
+  };
+  double lo = std::min(f(a.lo), f(a.hi)), hi = std::max(f(a.lo), f(a.hi));
+  lo = widened_by(lo, 4, -kInf);
+  hi = widened_by(hi, 4, kInf);
+  const double first = std::floor((a.lo - offset) / kPi) - 1,
+               last = std::ceil((a.hi - offset) / kPi) + 1;
+  for (double k = first; k <= last; ++k) {
+    const double c = offset + k * kPi;
+    const double slack = 1e-9 * std::max(1.0, std::abs(c));
+    if (c < a.lo - slack || c > a.hi + slack) continue;
+    if (is_tan) return whole(a.may_nan);  // a pole inside: any value
+    // cos: a maximum at even k, a minimum at odd k; sin (offset pi/2): the same.
+    if (std::fmod(std::abs(k), 2.0) == 0)
+      hi = 1.0;
+    else
+      lo = -1.0;
+  }
+  if (!is_tan) {
+    lo = std::max(lo, -1.0);
+    hi = std::min(hi, 1.0);
+  }
+  return {lo, hi, a.may_nan};
+}
 }  // namespace
 
 double BidInterval::ranked_lo() const { return may_nan || !has_value() ? -kInf : lo; }
 double BidInterval::ranked_hi() const { return has_value() ? hi : -kInf; }
 
-BidInterval apply_interval(tpg::Opcode op, const BidInterval& a, const BidInterval& b) {
+BidInterval apply_interval(tpg::Opcode op, const BidInterval& a, const BidInterval& b,
+                           PeriodicBounds periodic_bounds) {
   using tpg::Opcode;
   const int arity = tpg::opcode_arity(op);
   // Single values: compute exactly as the engine does.
@@ -112,11 +159,10 @@ BidInterval apply_interval(tpg::Opcode op, const BidInterval& a, const BidInterv
       return r;
     }
     case Opcode::cos:
-      return periodic(a, false);
     case Opcode::sin:
-      return periodic(a, false);
     case Opcode::tan:
-      return periodic(a, true);
+      if (periodic_bounds == PeriodicBounds::kTight) return tight_periodic(op, a);
+      return periodic(a, op == Opcode::tan);
     case Opcode::relu: {
       // (a > 0) ? a : 0: NaN gives 0.
       if (!a.has_value()) return {0.0, 0.0, false};
@@ -128,33 +174,63 @@ BidInterval apply_interval(tpg::Opcode op, const BidInterval& a, const BidInterv
   return whole(true);
 }
 
-BidInterval program_bid_bounds(const tpg::Agent& agent, const tpg::Program& program, double obs_lo,
-                               double obs_hi) {
+ProgramBounds::ProgramBounds(const tpg::Agent& agent, const tpg::Program& program,
+                             PeriodicBounds periodic)
+    : constants_(program.constants),
+      nb_registers_(agent.nb_registers),
+      observation_size_(static_cast<std::size_t>(agent.observation_size)),
+      periodic_(periodic) {
   const tpg::ProgramAnalysis analysis = tpg::analyse_program(agent, program);
   const std::vector<tpg::Opcode> ops = tpg::instruction_opcodes(agent);
-  std::vector<BidInterval> reg(static_cast<std::size_t>(agent.nb_registers),
-                               BidInterval{0, 0, false});
-  auto operand = [&](const tpg::Operand& o) -> BidInterval {
+  auto operand = [&](const tpg::Operand& o) -> Operand {
     switch (o.source) {
       case tpg::kRegisters:
-        return reg[o.location % agent.nb_registers];
-      case tpg::kConstants: {
-        const double c = program.constants[o.location % agent.nb_constants];
-        return std::isnan(c) ? nan_only() : BidInterval{c, c, false};
-      }
+        return {tpg::kRegisters, static_cast<std::uint32_t>(o.location % agent.nb_registers)};
+      case tpg::kConstants:
+        return {tpg::kConstants, static_cast<std::uint32_t>(o.location % agent.nb_constants)};
       default:
-        return {obs_lo, obs_hi, false};
+        return {tpg::kObservation, static_cast<std::uint32_t>(o.location % agent.observation_size)};
     }
   };
   for (std::size_t l = 0; l < program.lines.size(); ++l) {
     if (!analysis.effective[l]) continue;
     const tpg::Line& line = program.lines[l];
     const tpg::Opcode op = ops[line.instruction];
-    const BidInterval a = operand(line.operands[0]);
-    const BidInterval b = tpg::opcode_arity(op) > 1 ? operand(line.operands[1]) : a;
-    reg[line.destination] = apply_interval(op, a, b);
+    const Operand a = operand(line.operands[0]);
+    lines_.push_back(
+        {op, line.destination, a, tpg::opcode_arity(op) > 1 ? operand(line.operands[1]) : a});
   }
+}
+
+BidInterval ProgramBounds::operator()(const double* obs_lo, const double* obs_hi,
+                                      std::vector<BidInterval>& reg) const {
+  reg.assign(static_cast<std::size_t>(nb_registers_), BidInterval{0, 0, false});
+  auto value = [&](const Operand& o) -> BidInterval {
+    switch (o.source) {
+      case tpg::kRegisters:
+        return reg[o.index];
+      case tpg::kConstants: {
+        const double c = constants_[o.index];
+        return std::isnan(c) ? nan_only() : BidInterval{c, c, false};
+      }
+      default:
+        return {obs_lo[o.index], obs_hi[o.index], false};
+    }
+  };
+  for (const Line& line : lines_)
+    reg[line.destination] = apply_interval(line.op, value(line.a), value(line.b), periodic_);
   return reg[0];
+}
+
+BidInterval ProgramBounds::uniform(double lo, double hi) const {
+  const std::vector<double> los(observation_size_, lo), his(observation_size_, hi);
+  std::vector<BidInterval> registers;
+  return (*this)(los.data(), his.data(), registers);
+}
+
+BidInterval program_bid_bounds(const tpg::Agent& agent, const tpg::Program& program, double obs_lo,
+                               double obs_hi) {
+  return ProgramBounds(agent, program).uniform(obs_lo, obs_hi);
 }
 
 }  // namespace tpgx::explain

@@ -78,7 +78,11 @@ std::size_t histogram_bin(double v) {
   return static_cast<std::size_t>(std::clamp(k + 7, 2, 12));
 }
 
-ojson distribution_json(const Distribution& d) {
+ojson id_list(const std::vector<std::uint32_t>& ids) { return ojson(ids); }
+
+}  // namespace
+
+nlohmann::ordered_json distribution_to_json(const Distribution& d) {
   static const char* const kNames[] = {"min", "p05", "p25", "median", "p75", "p95", "max"};
   ojson q = ojson::object();
   for (std::size_t i = 0; i < d.quantiles.size(); ++i)
@@ -92,10 +96,6 @@ ojson distribution_json(const Distribution& d) {
                {"quantiles", std::move(q)},
                {"histogram", std::move(h)}};
 }
-
-ojson id_list(const std::vector<std::uint32_t>& ids) { return ojson(ids); }
-
-}  // namespace
 
 Distribution summarise(std::vector<double> values) {
   Distribution d;
@@ -277,8 +277,8 @@ nlohmann::ordered_json stats_to_json(const tpg::Agent& agent, const UsageStats& 
     total += static_cast<double>(k * s.path_length_histogram[k]);
   }
   j["path_length"] = ojson{{"histogram", std::move(lengths)}, {"mean", total / decisions}};
-  j["visit_margin"] = distribution_json(s.visit_margin);
-  j["decision_margin"] = distribution_json(s.decision_margin);
+  j["visit_margin"] = distribution_to_json(s.visit_margin);
+  j["decision_margin"] = distribution_to_json(s.decision_margin);
   return j;
 }
 

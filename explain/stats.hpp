@@ -30,6 +30,8 @@ inline constexpr std::array<double, 7> kQuantileLevels{0, 0.05, 0.25, 0.5, 0.75,
 Distribution summarise(std::vector<double> values);
 // The text label of histogram bin `bin` ("0", "(0, 1e-06]", ..., "inf").
 std::string histogram_bin_label(std::size_t bin);
+// {"count", "zeros", "infinite", "quantiles", "histogram"} (docs/trace-format.md).
+nlohmann::ordered_json distribution_to_json(const Distribution& d);
 
 struct UsageStats {
   std::string agent_hash;
