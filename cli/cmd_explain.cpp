@@ -1,7 +1,9 @@
 // tpg-explain trace / stats / why: decision traces, usage statistics, attribution (explain/).
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -15,6 +17,7 @@
 #include "core/util/json_config.hpp"
 #include "explain/attribution.hpp"
 #include "explain/episode.hpp"
+#include "explain/robustness.hpp"
 #include "explain/stats.hpp"
 #include "explain/trace.hpp"
 #include "explain/trace_compare.hpp"
@@ -25,12 +28,7 @@ namespace {
 
 using namespace tpgx::explain;
 
-// Short, readable numbers for text reports (files keep every digit).
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string num(double v) { return short_number(v); }
 
 std::string id_list(const std::vector<std::uint32_t>& ids, const char* prefix,
                     std::size_t cap = 40) {
@@ -267,6 +265,25 @@ std::string why_text(const tpg::Agent* agent, const EpisodeTrace& t, const StepE
   return out.str();
 }
 
+// The step's certified radius beside the nearest action change the thresholds found.
+std::string certified_radius_text(const EpisodeTrace& t, const StepExplanation& e,
+                                  const CertifiedRadius& r) {
+  std::ostringstream out;
+  out << "certified radius: " << num(r.radius) << " m";
+  if (r.limited)
+    out << " (the proof fails above it at T" << r.limiting_team << ", edge " << r.limiting_edge
+        << ")";
+  out << ": " << kCertifiedRadiusStatement << "\n";
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const BeamThreshold& th : e.thresholds)
+    for (const Crossing* c : {&th.lower, &th.upper})
+      if (c->found) nearest = std::min(nearest, std::abs(c->threshold - th.value));
+  if (std::isfinite(nearest))
+    out << "  the nearest single-beam change of action found is "
+        << num(nearest * t.config.lidar_range) << " m away\n";
+  return out.str();
+}
+
 int run_why(const WhyArgs& a) {
   const EpisodeTrace trace = load_trace(a.trace);
   if (!a.agent_positional.empty() && !a.agent_option.empty() &&
@@ -275,13 +292,8 @@ int run_why(const WhyArgs& a) {
                       a.agent_option + ")");
   const std::string agent_path = a.agent_option.empty() ? a.agent_positional : a.agent_option;
   std::unique_ptr<tpg::Agent> agent;
-  if (!agent_path.empty()) {
-    agent = std::make_unique<tpg::Agent>(load_agent_argument(agent_path));
-    const std::string hash = tpg::agent_hash(*agent);
-    if (hash != trace.agent_hash)
-      throw ConfigError(agent_path + ": agent hash " + hash + " is not the trace's (" +
-                        trace.agent_hash + ")");
-  }
+  if (!agent_path.empty())
+    agent = std::make_unique<tpg::Agent>(load_trace_agent(agent_path, trace));
   if (trace.steps.empty()) throw ConfigError(a.trace + ": the trace has no step");
   const std::vector<FragileStep> fragile = fragile_steps(trace, a.fragile);
   std::size_t step = 0;
@@ -295,9 +307,17 @@ int run_why(const WhyArgs& a) {
     if (!agent) throw ConfigError("why --fidelity needs the trace's AGENT");
     fidelity = fidelity_check(tpg::compile_agent(*agent), trace, 3, {});
   }
-  const std::string json = why_to_json(agent.get(), trace, e, fragile, fidelity).dump(1) + "\n";
+  nlohmann::ordered_json doc = why_to_json(agent.get(), trace, e, fragile, fidelity);
+  std::string text = why_text(agent.get(), trace, e, fragile, fidelity);
+  if (agent) {
+    DecisionCertifier certifier(*agent, trace);
+    const CertifiedRadius radius = certifier.certify(e.step);
+    doc["certified_radius"] = certified_radius_json(radius);
+    text += certified_radius_text(trace, e, radius);
+  }
+  const std::string json = doc.dump(1) + "\n";
   if (!a.output.empty()) write_file_atomic(a.output, json);
-  std::cout << (a.json ? json : why_text(agent.get(), trace, e, fragile, fidelity));
+  std::cout << (a.json ? json : text);
   return kOk;
 }
 

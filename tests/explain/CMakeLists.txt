@@ -5,6 +5,8 @@ tpgx_add_test(test_explain
   LIBS tpgx_explain)
 # Explanations that reach the outcome: counterfactual rollouts and certified radii.
 tpgx_add_test(test_whatif SOURCES test_whatif.cpp test_robustness.cpp LIBS tpgx_explain)
+tpgx_add_test(test_whatif_cli SOURCES test_whatif_cli.cpp LIBS tpgx_explain)
+add_dependencies(test_whatif_cli tpg-explain)
 tpgx_add_test(test_explain_cli SOURCES test_explain_cli.cpp LIBS tpgx_explain)
 add_dependencies(test_explain_cli tpg-explain)
 tpgx_add_test(test_explain_long SOURCES test_explain_long.cpp LIBS tpgx_explain LABELS long)
