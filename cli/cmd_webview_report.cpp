@@ -15,7 +15,8 @@ namespace tpgx::cli {
 namespace {
 
 struct ReportArgs {
-  std::string agent, env, output, stats_seeds;
+  std::string agent, env, output, stats_seeds, whatif = "auto";
+  int threads = 0;
   webview::ReportOptions options;
 };
 
@@ -26,6 +27,10 @@ int run_report(ReportArgs a) {
   if (!a.stats_seeds.empty())
     a.options.stats_seeds = parse_seed_range(a.stats_seeds, "--stats-seeds");
   a.options.agent_origin = a.agent;
+  a.options.whatif = a.whatif == "on"    ? webview::ReportOptions::Whatif::kOn
+                     : a.whatif == "off" ? webview::ReportOptions::Whatif::kOff
+                                         : webview::ReportOptions::Whatif::kAuto;
+  a.options.threads = worker_threads(a.threads);
   const webview::ReportFiles report = webview::write_report(agent, config, a.options, a.output);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -58,6 +63,18 @@ void register_report_commands(CLI::App& app, Registry& registry) {
       "--explain-steps", a->options.explained_steps_cap,
       "Precompute attribution for every step up to N steps, else for the fragile ones and N evenly "
       "spaced ones (default 1200)");
+  report
+      ->add_option("--whatif", a->whatif,
+                   "Counterfactual rollouts for the timeline strip (critical steps, point of no "
+                   "return): auto (for a collision, the default), on, off")
+      ->check(CLI::IsMember({"auto", "on", "off"}));
+  report->add_option("--whatif-hold", a->options.whatif_hold,
+                     "Hold each alternative for H steps (default 1)");
+  report->add_flag(
+      "--no-robustness", [a](std::int64_t) { a->options.robustness = false; },
+      "Leave out the certified radius of every step");
+  report->add_option("--threads", a->threads,
+                     "Threads for the rollouts (default: all cores; same report)");
 }
 
 const CommandRegistrar kReg(70, register_report_commands);

@@ -16,6 +16,7 @@ add_custom_command(
 
 add_library(tpgx_webview STATIC
   report_data.cpp
+  report_timeline.cpp
   report_page.cpp
   report.cpp
   trace_trajectory.cpp

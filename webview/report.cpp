@@ -6,7 +6,9 @@
 #include "core/tpg/agent_file.hpp"
 #include "core/util/atomic_file.hpp"
 #include "explain/attribution.hpp"
+#include "explain/robustness.hpp"
 #include "explain/trace.hpp"
+#include "explain/whatif.hpp"
 #include "render/graph_dot.hpp"
 #include "render/png_writer.hpp"
 #include "render/raster_backend.hpp"
@@ -94,10 +96,32 @@ ReportFiles build_report(const tpg::Agent& agent, const forest::ForestConfig& co
   for (std::size_t k : explained_steps(trace.steps.size(), fragile_indices, o.explained_steps_cap))
     explanations.push_back(explain::explain_step(&agent, trace, k));
 
+  // The timeline strip's data (webview/report_timeline.hpp).
+  std::optional<explain::RobustnessSummary> robustness;
+  if (o.robustness) robustness = explain::certify_episode(agent, trace);
+  std::optional<explain::WhatifResult> whatif;
+  const bool collision = trace.outcome == forest::Outcome::Collision;
+  if (o.whatif == ReportOptions::Whatif::kOn ||
+      (o.whatif == ReportOptions::Whatif::kAuto && collision)) {
+    explain::WhatifOptions w;
+    w.hold = o.whatif_hold;
+    w.threads = o.threads;
+    whatif = explain::whatif(agent, trace, w);
+  }
+
   auto [png, view] = trajectory_png(trace);
   std::string svg = graph_svg(agent, o, stats);
-  const ReportParts parts{agent,        o.agent_origin, trace, stats,           fragile,
-                          explanations, kImageFile,     view,  svg_element(svg)};
+  const ReportParts parts{agent,
+                          o.agent_origin,
+                          trace,
+                          stats,
+                          fragile,
+                          explanations,
+                          kImageFile,
+                          view,
+                          svg_element(svg),
+                          robustness ? &*robustness : nullptr,
+                          whatif ? &*whatif : nullptr};
   ReportFiles out;
   out.steps = trace.steps.size();
   out.explained_steps = explanations.size();

@@ -26,6 +26,14 @@ struct ReportOptions {
   // this many evenly spaced ones (the page says so for the others).
   std::size_t explained_steps_cap = 1200;
   std::string agent_origin;  // the agent's file, shown in the summary
+  // The timeline strip: certified radii of every step (explain/robustness.hpp), and the
+  // counterfactual rollouts (explain/whatif.hpp): kAuto runs them for a collision (where the
+  // point of no return is the question), kOn always, kOff never.
+  enum class Whatif { kAuto, kOn, kOff };
+  Whatif whatif = Whatif::kAuto;
+  std::uint32_t whatif_hold = 1;
+  int threads = 1;  // for the rollouts (same results at any count)
+  bool robustness = true;
 };
 
 // The report's files, in writing order (name relative to the directory, content).

@@ -5,6 +5,7 @@
 #include "core/forest/config.hpp"
 #include "explain/episode.hpp"
 #include "explain/json_values.hpp"
+#include "webview/report_timeline.hpp"
 
 namespace tpgx::webview {
 namespace {
@@ -153,6 +154,7 @@ ojson report_data(const ReportParts& p) {
                            {"baseline", exact(explain::kBeamBaseline)},
                            {"steps", std::move(explanations)}};
   j["stats"] = stats_json(p.stats);
+  j["timeline"] = timeline_json(t, p.robustness, p.whatif);
   j["graph_svg"] = p.graph_svg;
   return j;
 }

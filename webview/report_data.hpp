@@ -10,8 +10,10 @@
 
 #include "core/tpg/agent.hpp"
 #include "explain/attribution.hpp"
+#include "explain/robustness.hpp"
 #include "explain/stats.hpp"
 #include "explain/trace.hpp"
+#include "explain/whatif.hpp"
 #include "render/trajectory_scene.hpp"
 
 namespace tpgx::webview {
@@ -30,6 +32,9 @@ struct ReportParts {
   std::string image_file;       // the trajectory picture, relative to index.html
   render::Viewport image_view;  // its world-to-pixel mapping
   std::string graph_svg;        // the graph picture (Graphviz SVG)
+  // The timeline strip (webview/report_timeline.hpp); either may be null.
+  const explain::RobustnessSummary* robustness = nullptr;
+  const explain::WhatifResult* whatif = nullptr;
 };
 
 nlohmann::ordered_json report_data(const ReportParts& parts);

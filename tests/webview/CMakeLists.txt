@@ -25,6 +25,7 @@ if(TPGX_NODE)
                    --agents ${TPGX_BROWSER_DIR}/agents
                    --fixtures ${TPGX_SHARED_DIR}/fixtures/gegelati
                    --env ${CMAKE_SOURCE_DIR}/examples/envs/static50.json
+                   --examples ${CMAKE_SOURCE_DIR}/examples
                    --out ${TPGX_BROWSER_DIR}
                    --screenshot ${CMAKE_BINARY_DIR}/webview-screenshot.png)
 else()

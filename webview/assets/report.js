@@ -406,6 +406,123 @@
     for (let b = 0; b < reads.length; b += 18) g.fillText(String(b), b * w, canvas.height - 2);
   }
 
+  // ---- timeline strip: certified radius per step, critical steps, point of no return ---------
+  // Drawn from data.timeline (webview/report_timeline.cpp) above the slider; a click on a mark
+  // selects its step, a click elsewhere the step under the pointer.
+
+  const timeline = data.timeline || { radius: null, whatif: null };
+  const STRIP_W = 1000, STRIP_H = 56, BAR_TOP = 16, RADIUS_FLOOR = 1e-4;  // m, the scale's bottom
+  let stripCursor = null;
+
+  function svgElement(tag, attributes, className) {
+    const e = document.createElementNS('http://www.w3.org/2000/svg', tag);
+    for (const [name, value] of Object.entries(attributes)) e.setAttribute(name, String(value));
+    if (className) e.setAttribute('class', className);
+    return e;
+  }
+
+  const stripX = (k) => (k + 0.5) * STRIP_W / Math.max(steps.length, 1);
+
+  // Bar height of a radius: log scale from RADIUS_FLOOR to the LiDAR range; inf fills the band.
+  function radiusHeight(r) {
+    const range = num(timeline.range);
+    if (r === Infinity) return STRIP_H - BAR_TOP;
+    if (!(r > 0)) return 0;
+    const f = (Math.log10(r) - Math.log10(RADIUS_FLOOR)) / (Math.log10(range) - Math.log10(RADIUS_FLOOR));
+    return Math.max(1, Math.min(1, f) * (STRIP_H - BAR_TOP));
+  }
+
+  function radiusText(k) {
+    if (!timeline.radius) return 'no certified radii in this report';
+    const r = num(timeline.radius[k]);
+    return r === Infinity ? 'certified for any reading of the read beams' : 'certified radius ' + fmt(r) + ' m';
+  }
+
+  function setUpTimelineStrip() {
+    const container = byId('timeline-strip');
+    const svg = svgElement('svg', { viewBox: '0 0 ' + STRIP_W + ' ' + STRIP_H, preserveAspectRatio: 'none',
+      role: 'img', 'aria-label': 'timeline of the episode' });
+    svg.appendChild(svgElement('rect', { x: 0, y: 0, width: STRIP_W, height: STRIP_H }, 'strip-background'));
+    const n = Math.max(steps.length, 1), w = STRIP_W / n;
+    if (timeline.radius) {
+      // One path per kind of bar keeps the page light for 1200 steps.
+      const paths = { finite: '', unbounded: '', zero: '' };
+      timeline.radius.forEach((value, k) => {
+        const r = num(value), x = k * w;
+        if (r === 0) paths.zero += 'M' + x + ' ' + (STRIP_H - 3) + 'h' + w + 'v3h' + (-w) + 'z';
+        else {
+          const h = radiusHeight(r);
+          paths[r === Infinity ? 'unbounded' : 'finite'] += 'M' + x + ' ' + (STRIP_H - h) + 'h' + w + 'v' + h + 'h' + (-w) + 'z';
+        }
+      });
+      for (const [kind, d] of Object.entries(paths)) if (d) svg.appendChild(svgElement('path', { d: d }, 'radius ' + kind));
+    }
+    const rollouts = timeline.whatif;
+    if (rollouts) {
+      // Importance as a band along the top, darker where the choice mattered more.
+      let most = 0;
+      for (const v of rollouts.importance) most = Math.max(most, num(v));
+      rollouts.importance.forEach((v, i) => {
+        if (!(num(v) > 0)) return;
+        svg.appendChild(svgElement('rect', { x: (rollouts.first_step + i) * w, y: 0, width: w, height: 5,
+          opacity: (0.25 + 0.75 * num(v) / most).toFixed(3) }, 'importance'));
+      });
+      // The point of no return and the last rescue first, so the critical marks stay on top.
+      const p = rollouts.point_of_no_return;
+      if (p && p.step !== null) {
+        const x = stripX(p.step) - w / 2;
+        const mark = svgElement('rect', { x: x - 2, y: 0, width: 4, height: STRIP_H }, 'mark pnr');
+        mark.dataset.step = p.step;
+        svg.appendChild(mark);
+      }
+      if (p && p.last_rescue_step !== null) {
+        const mark = svgElement('circle', { cx: stripX(p.last_rescue_step), cy: 10, r: 4 }, 'mark rescue');
+        mark.dataset.step = p.last_rescue_step;
+        svg.appendChild(mark);
+      }
+      for (const [step] of rollouts.critical) {
+        const x = stripX(step);
+        const mark = svgElement('polygon', { points: (x - 6) + ',5 ' + (x + 6) + ',5 ' + x + ',15' }, 'mark critical');
+        mark.dataset.step = step;
+        svg.appendChild(mark);
+      }
+    }
+    stripCursor = svgElement('rect', { x: 0, y: 0, width: Math.max(w, 2), height: STRIP_H }, 'cursor');
+    svg.appendChild(stripCursor);
+    svg.addEventListener('click', (event) => {
+      const target = event.target.closest('[data-step]');
+      if (target) { setStep(Number(target.dataset.step)); return; }
+      const rect = svg.getBoundingClientRect();
+      setStep(Math.floor((event.clientX - rect.left) / rect.width * steps.length));
+    });
+    container.appendChild(svg);
+  }
+
+  // The caption says what the marks mean and what the current step's values are.
+  function showTimelineStrip(k) {
+    if (stripCursor) {
+      const w = STRIP_W / Math.max(steps.length, 1);
+      stripCursor.setAttribute('x', String(Math.max(0, k * w - Math.max(0, 2 - w) / 2)));
+    }
+    const caption = byId('timeline-strip-caption');
+    const parts = ['Step ' + k + ': ' + radiusText(k) + '.'];
+    const rollouts = timeline.whatif;
+    if (rollouts) {
+      const i = k - rollouts.first_step;
+      if (i >= 0 && i < rollouts.importance.length) parts.push('Importance ' + fmt(rollouts.importance[i]) + '.');
+      const p = rollouts.point_of_no_return;
+      if (p && p.step !== null) parts.push('Point of no return: step ' + p.step + (p.at_or_before ? ' or earlier' : '') +
+        ' (red bar): from it on no single other action avoids the collision' +
+        (p.last_rescue_step !== null ? '; the last rescue (circle) was step ' + p.last_rescue_step + ', ' + p.rescue_label : '') + '.');
+      else if (p && p.last_step_rescuable) parts.push('No point of no return: even the last decision could avoid the collision.');
+      parts.push('Triangles: the ' + rollouts.critical.length + ' most critical steps (whatif, hold ' + rollouts.hold + ').');
+    } else {
+      parts.push('No counterfactual rollouts in this report (report --whatif on).');
+    }
+    parts.push('Bars: certified radius on a log scale from ' + RADIUS_FLOOR + ' m to the range; full height: any reading.');
+    caption.textContent = parts.join(' ');
+  }
+
   // ---- the selected step --------------------------------------------------------------------
 
   const slider = byId('step-slider');
@@ -426,6 +543,7 @@
     showLidar(k);
     showAttribution(k);
     showPosition(k);
+    showTimelineStrip(k);
     for (const item of byId('fragile').children) item.classList.toggle('current', Number(item.dataset.step) === k);
     if (updateAddress) history.replaceState(null, '', '#step=' + k);
   }
@@ -462,6 +580,7 @@
   showStats();
   byId('attribution-quantity').textContent = 'Attributed quantity: ' + data.attribution.quantity;
   byId('attribution-unread').textContent = 'Beams not read: ' + data.attribution.unread;
+  setUpTimelineStrip();
   setUpTimeline();
   if (steps.length === 0) byId('step-state').textContent = 'the episode has no decision';
   const first = stepFromAddress();

@@ -2,10 +2,12 @@
 // Writes reports with the CLI, opens them from file:// and checks that nothing leaves file://, no
 // console error appears, step K's path is highlighted in the graph and its bid tables equal the
 // trace's numbers, the slider, the keys and the address move the step, and hostile strings stay
-// text. Prints the time to interactive; saves a screenshot.
+// text. Prints the time to interactive; saves a screenshot. With --examples, a collision of the
+// bundled dynamic agent checks the timeline strip against `whatif` and `robustness`: its marks,
+// the point of no return, the radii, and that clicking a mark selects its step.
 //
 // node browser_test.mjs --cli BIN --node-modules DIR --agents DIR --fixtures DIR --env ENV.json
-//                       --out DIR --screenshot PNG
+//                       --out DIR --screenshot PNG [--examples DIR]
 // Exit 0: passed, 1: failed, 77: skipped (no chromium or no node_modules, unless
 // TPGX_REQUIRE_BROWSER=1, which makes that a failure).
 import { execFileSync } from 'node:child_process';
@@ -69,6 +71,77 @@ function runCli(cli, args) {
   const started = process.hrtime.bigint();
   execFileSync(cli, args, { stdio: ['ignore', 'pipe', 'inherit'] });
   return Number(process.hrtime.bigint() - started) / 1e6;
+}
+
+// The timeline strip of a collision report against the CLI's own whatif and robustness documents.
+async function checkTimelineStrip(context, args, out) {
+  const agent = join(args.examples, 'agents', 'dynamic.json'), env = join(args.examples, 'envs', 'dynamic.json');
+  if (!existsSync(agent)) return;
+  // The shortest collision of seeds 0..99 that is at least 30 steps long.
+  const evaluation = JSON.parse(execFileSync(args.cli, ['eval', agent, '--env', env, '--seeds', '0..99', '--json'], { encoding: 'utf8' }));
+  const collisions = evaluation.episodes.filter((e) => e.outcome === 'collision' && e.steps >= 30).sort((a, b) => a.steps - b.steps);
+  check(collisions.length > 0, 'timeline strip: no collision of the dynamic agent to test');
+  if (!collisions.length) return;
+  const seed = String(collisions[0].seed);
+  const dir = join(out, 'collision-report'), tracePath = join(out, 'collision-trace.json');
+  runCli(args.cli, ['report', agent, '--env', env, '--seed', seed, '-o', dir]);
+  runCli(args.cli, ['trace', agent, '--env', env, '--seed', seed, '-o', tracePath]);
+  const whatif = JSON.parse(execFileSync(args.cli, ['whatif', tracePath, agent, '--quiet', '--json'], { encoding: 'utf8' }));
+  const robustness = JSON.parse(execFileSync(args.cli, ['robustness', tracePath, agent, '--json'], { encoding: 'utf8' }));
+  const pnr = whatif.point_of_no_return;
+  check(pnr && pnr.step !== null, `timeline strip: whatif names no point of no return for seed ${seed}`);
+  const { page, problems } = await openReport(context, dir, '');
+  const strip = await page.evaluate(() => {
+    const svg = document.querySelector('#timeline-strip svg');
+    const marks = (cls) => [...document.querySelectorAll('#timeline-strip .mark.' + cls)].map((m) => Number(m.dataset.step));
+    return {
+      present: !!svg,
+      above: svg ? svg.getBoundingClientRect().bottom <= document.getElementById('step-slider').getBoundingClientRect().top : false,
+      critical: marks('critical'), pnr: marks('pnr'), rescue: marks('rescue'),
+      radius: JSON.parse(document.getElementById('data').textContent).timeline.radius,
+    };
+  });
+  check(strip.present && strip.above, 'timeline strip: missing, or not above the step slider');
+  check(JSON.stringify(strip.critical) === JSON.stringify(whatif.critical.map((c) => c.step)),
+    `timeline strip: critical marks ${JSON.stringify(strip.critical)}, whatif ${JSON.stringify(whatif.critical.map((c) => c.step))}`);
+  check(JSON.stringify(strip.pnr) === JSON.stringify([pnr.step]), `timeline strip: point of no return ${JSON.stringify(strip.pnr)}, whatif ${pnr.step}`);
+  check(JSON.stringify(strip.rescue) === JSON.stringify(pnr.last_rescue_step === null ? [] : [pnr.last_rescue_step]), 'timeline strip: last rescue mark');
+  check(JSON.stringify(strip.radius) === JSON.stringify(robustness.radii), 'timeline strip: radii differ from `robustness`');
+
+  // Real mouse clicks: on the point of no return, on each critical mark (where it is the topmost
+  // element), and on the strip between marks.
+  const clickAt = async (selector, step, what) => {
+    const box = await page.locator(selector).boundingBox();
+    const x = box.x + box.width / 2, y = box.y + box.height / 2;
+    const top = await page.evaluate(([px, py]) => {
+      const e = document.elementFromPoint(px, py);
+      return e && e.dataset && e.dataset.step !== undefined ? Number(e.dataset.step) : null;
+    }, [x, y]);
+    if (top !== step) return false;
+    await page.mouse.click(x, y);
+    const shown = await page.evaluate(() => [window.tpgxReport.step(), Number(document.getElementById('step-slider').value),
+      document.getElementById('timeline-strip-caption').textContent]);
+    check(shown[0] === step && shown[1] === step, `timeline strip: clicking ${what} shows step ${shown[0]} (slider ${shown[1]}), not ${step}`);
+    const r = traceNumber(robustness.radii[step]);
+    const radiusText = r === Infinity ? 'certified for any reading' : 'certified radius ' + displayed(r) + ' m';
+    check(shown[2].includes('Step ' + step + ': ' + radiusText), `timeline strip: caption "${shown[2]}" lacks "${radiusText}"`);
+    check(shown[2].includes('Point of no return: step ' + pnr.step), `timeline strip: caption does not name the point of no return`);
+    return true;
+  };
+  await page.locator('#timeline-strip').scrollIntoViewIfNeeded();
+  check(await clickAt('#timeline-strip .mark.pnr', pnr.step, 'the point of no return'), 'timeline strip: the point of no return is covered');
+  let clicked = 0;
+  for (let i = 0; i < strip.critical.length; ++i)
+    if (await clickAt(`#timeline-strip .mark.critical >> nth=${i}`, strip.critical[i], 'critical mark ' + i)) ++clicked;
+  check(clicked > 0, 'timeline strip: no critical mark could be clicked');
+  // A click on the strip's lower half selects the step under the pointer.
+  const box = await page.locator('#timeline-strip svg').boundingBox();
+  const n = robustness.radii.length, target = Math.floor(n / 3);
+  await page.mouse.click(box.x + (target + 0.5) * box.width / n, box.y + box.height * 0.8);
+  check(await page.evaluate(() => window.tpgxReport.step()) === target, `timeline strip: clicking step ${target}'s place does not select it`);
+  console.log(`timeline strip: seed ${seed}, ${n} steps, point of no return ${pnr.step}, ${clicked}/${strip.critical.length} critical marks clicked`);
+  await page.screenshot({ path: join(out, 'collision-report.png'), fullPage: false });
+  checkClean(problems, 'collision report');
 }
 
 // Opens a report and records every request that is not file://, console errors and dialogs.
@@ -262,6 +335,8 @@ async function main() {
     check(seen.textShown, 'hostile report: the hostile label is not shown as text');
     check(seen.svgText, 'hostile report: the graph does not show the hostile label as text');
     checkClean(hostile.problems, 'hostile report');
+
+    if (args.examples) await checkTimelineStrip(context, args, out);
   } finally {
     await context.close();
   }

@@ -1,0 +1,67 @@
+#include "webview/report_timeline.hpp"
+
+#include "core/forest/actions.hpp"
+#include "explain/json_values.hpp"
+
+namespace tpgx::webview {
+namespace {
+
+using ojson = nlohmann::ordered_json;
+using explain::json_double;
+
+ojson whatif_json(const explain::EpisodeTrace& trace, const explain::WhatifResult& w) {
+  ojson importance = ojson::array();  // per examined step
+  for (const explain::StepWhatif& s : w.steps)
+    importance.push_back(json_double<ojson>(s.importance));
+  ojson critical = ojson::array();  // [step, importance, best action, agent among the best]
+  for (std::uint32_t i : w.critical) {
+    const explain::StepWhatif& s = w.steps[i];
+    critical.push_back(ojson::array(
+        {s.step, json_double<ojson>(s.importance), s.best_action,
+         forest::action_label(trace.config, s.best_action),
+         forest::outcome_name(s.alternatives[static_cast<std::size_t>(s.best_action)].outcome),
+         s.agent_among_best}));
+  }
+  const explain::PointOfNoReturn& p = w.point_of_no_return;
+  ojson pnr = nullptr;
+  if (p.applies) {
+    pnr = ojson{
+        {"step", p.found ? ojson(p.step) : ojson(nullptr)},
+        {"at_or_before", p.at_or_before},
+        {"last_step_rescuable", p.last_step_rescuable},
+        {"last_rescue_step", p.has_rescue ? ojson(p.last_rescue_step) : ojson(nullptr)},
+        {"rescue_action", p.has_rescue ? ojson(p.rescue_action) : ojson(nullptr)},
+        {"rescue_label", p.has_rescue ? ojson(forest::action_label(trace.config, p.rescue_action))
+                                      : ojson(nullptr)},
+        {"last_goal_step", p.has_goal_rescue ? ojson(p.last_goal_step) : ojson(nullptr)}};
+  }
+  return ojson{{"hold", w.hold},
+               {"first_step", w.first_step},
+               {"last_step", w.last_step},
+               {"statement", explain::kImportanceStatement},
+               {"importance", std::move(importance)},
+               {"critical", std::move(critical)},
+               {"point_of_no_return", std::move(pnr)}};
+}
+
+}  // namespace
+
+ojson timeline_json(const explain::EpisodeTrace& trace,
+                    const explain::RobustnessSummary* robustness,
+                    const explain::WhatifResult* whatif) {
+  ojson j;
+  j["range"] = json_double<ojson>(trace.config.lidar_range);
+  if (robustness) {
+    ojson radius = ojson::array();  // per step, metres ("inf": the whole range)
+    for (const explain::CertifiedRadius& r : robustness->steps)
+      radius.push_back(json_double<ojson>(r.radius));
+    j["radius"] = std::move(radius);
+    j["radius_statement"] = explain::kCertifiedRadiusStatement;
+  } else {
+    j["radius"] = nullptr;
+  }
+  j["whatif"] = whatif ? whatif_json(trace, *whatif) : ojson(nullptr);
+  return j;
+}
+
+}  // namespace tpgx::webview
