@@ -24,6 +24,10 @@ if(TARGET tpgx_explain)
   target_compile_definitions(bench_explain PRIVATE
     TPGX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     TPGX_DEFAULT_FIXTURES="${TPGX_SHARED_DIR}/fixtures/gegelati")
+  # Counterfactual rollouts over whole episodes and certified radii of the bundled agents.
+  add_executable(bench_whatif bench_whatif.cpp)
+  target_link_libraries(bench_whatif PRIVATE tpgx_explain benchmark::benchmark)
+  target_compile_definitions(bench_whatif PRIVATE TPGX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 
 # Pictures (render/): trajectory image and frames of a 1200-step episode, graph SVG of the bundled
