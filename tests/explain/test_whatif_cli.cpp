@@ -86,8 +86,9 @@ TEST_F(WhatifCli, RobustnessAndWhyReportCertifiedRadii) {
 // --lidar-noise: the same figures at any thread count and on every run; sigma 0 is no noise.
 TEST(EvalNoiseCli, DeterministicPerSeedAndZeroIsNoNoise) {
   tpgx::testing::ScratchDir dir("eval_noise_cli");
-  const std::string base = "eval " + word(example("agents/static50.json")) + " --env " +
-                           word(example("envs/static50.json")) + " --seeds 0..19 --json";
+  // The bundled dynamic agent: small, so its file loads fast, and its episodes are short.
+  const std::string base = "eval " + word(example("agents/dynamic.json")) + " --env " +
+                           word(example("envs/dynamic.json")) + " --seeds 0..9 --json";
   auto episodes = [&](const std::string& args) {
     const auto r = run_cli(dir.path(), base + " " + args);
     EXPECT_EQ(r.code, 0) << r.err;
@@ -96,8 +97,9 @@ TEST(EvalNoiseCli, DeterministicPerSeedAndZeroIsNoNoise) {
   const auto noisy1 = episodes("--lidar-noise 0.2 --dropout 0.05 --threads 1");
   EXPECT_EQ(noisy1, episodes("--lidar-noise 0.2 --dropout 0.05 --threads 2"));
   EXPECT_NE(noisy1, episodes("--lidar-noise 0.2 --dropout 0.05 --noise-seed 1 --threads 2"));
-  EXPECT_EQ(episodes("--threads 2"), episodes("--lidar-noise 0 --dropout 0 --threads 2"));
-  EXPECT_NE(episodes("--threads 2"), noisy1);
+  const auto clean = episodes("--threads 2");
+  EXPECT_EQ(clean, episodes("--lidar-noise 0 --dropout 0 --threads 2"));
+  EXPECT_NE(clean, noisy1);
   for (const char* bad : {"--lidar-noise -1", "--dropout 2", "--lidar-noise nan"})
     EXPECT_EQ(run_cli(dir.path(), base + " " + std::string(bad)).code, 2) << bad;
 }
