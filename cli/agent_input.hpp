@@ -1,5 +1,6 @@
 #pragma once
 // Loading the AGENT argument of a command: a tpg-explain agent (.json) or a GEGELATI .dot file.
+#include <cstddef>
 #include <string>
 
 #include "core/forest/config.hpp"
@@ -9,8 +10,8 @@
 
 namespace tpgx::cli {
 
-// .dot files are imported (study's instruction set, 16 registers, 5 constants, 72 beams) and their
-// actions labelled with the drone forest's labels; anything else is read as an agent JSON file.
+// train::load_forest_agent (core/train/agent_loading.hpp): a .dot file is imported and its actions
+// labelled with the forest's labels; anything else is read as an agent JSON file.
 // Throws tpgx::ConfigError naming the file and the problem.
 tpg::Agent load_agent_argument(const std::string& path);
 
@@ -26,5 +27,11 @@ std::string short_number(double value);
 // does not exist.
 train::PolicyFactory policy_argument(const std::string& path, const forest::ForestConfig& env,
                                      const std::string& env_name, int root = 0);
+
+// The AGENT of a command on recorded observations of any environment (`why --observations`,
+// `report --observations`): a .dot file is imported with `observation_size` inputs and its
+// actions stay unlabelled ("action 27": nothing says they are the forest's); a JSON agent is read
+// as it is. PPO models are refused.
+tpg::Agent load_agent_for_observations(const std::string& path, std::size_t observation_size);
 
 }  // namespace tpgx::cli

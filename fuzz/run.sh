@@ -19,8 +19,11 @@ seeds_for() {
     gegelati_dot) echo "$FIXTURES/gegelati_best.dot $FIXTURES/gegelati_init.dot $FIXTURES/gegelati_full.dot" ;;
     observation_csv) echo "$FIXTURES/observations.csv $FIXTURES/init_lost_destinations.csv" ;;
     trace_json) echo "" ;;
+    run_table) echo "" ;;
     ppo_model) echo "examples/agents/ppo_static50.json" ;;
     ppo_config) echo "examples/ppo" ;;
+    tpg_checkpoint) echo "" ;;  # fuzz/corpus/tpg_checkpoint/ (written by checkpoint_fuzz_setup's run)
+    ppo_checkpoint) echo "" ;;
   esac
 }
 

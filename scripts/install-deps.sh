@@ -9,7 +9,11 @@ packages=(
   nlohmann-json3-dev libcli11-dev libeigen3-dev libboost-graph-dev
   libgraphviz-dev graphviz libosmesa6-dev libpng-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3-dev python3-numpy pybind11-dev python3-pybind11 python3-pytest   # the Python module
+  python3-venv python3-pip python3-setuptools python3-wheel                 # its offline install
+  gcc-arm-none-eabi libnewlib-arm-none-eabi          # codegen's Cortex-M4 build and sizes
   chromium                                            # browser tests of the HTML report
+  libopenmpi-dev openmpi-bin                          # training over several processes (core/dist)
 )
 # Node.js and npm drive the browser tests. Debian's nodejs and npm packages are used unless a
 # Node.js with npm is already installed (another packaging of nodejs conflicts with Debian's npm).

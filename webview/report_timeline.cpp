@@ -1,7 +1,10 @@
 #include "webview/report_timeline.hpp"
 
+#include <vector>
+
 #include "core/forest/actions.hpp"
 #include "explain/json_values.hpp"
+#include "webview/report_data.hpp"
 
 namespace tpgx::webview {
 namespace {
@@ -10,9 +13,9 @@ using ojson = nlohmann::ordered_json;
 using explain::json_double;
 
 ojson whatif_json(const explain::EpisodeTrace& trace, const explain::WhatifResult& w) {
-  ojson importance = ojson::array();  // per examined step
-  for (const explain::StepWhatif& s : w.steps)
-    importance.push_back(json_double<ojson>(s.importance));
+  std::vector<double> importance;  // per examined step
+  importance.reserve(w.steps.size());
+  for (const explain::StepWhatif& s : w.steps) importance.push_back(s.importance);
   ojson critical = ojson::array();  // [step, importance, best action, agent among the best]
   for (std::uint32_t i : w.critical) {
     const explain::StepWhatif& s = w.steps[i];
@@ -39,7 +42,7 @@ ojson whatif_json(const explain::EpisodeTrace& trace, const explain::WhatifResul
                {"first_step", w.first_step},
                {"last_step", w.last_step},
                {"statement", explain::kImportanceStatement},
-               {"importance", std::move(importance)},
+               {"importance", packed_doubles(importance)},
                {"critical", std::move(critical)},
                {"point_of_no_return", std::move(pnr)}};
 }
@@ -52,10 +55,10 @@ ojson timeline_json(const explain::EpisodeTrace& trace,
   ojson j;
   j["range"] = json_double<ojson>(trace.config.lidar_range);
   if (robustness) {
-    ojson radius = ojson::array();  // per step, metres ("inf": the whole range)
-    for (const explain::CertifiedRadius& r : robustness->steps)
-      radius.push_back(json_double<ojson>(r.radius));
-    j["radius"] = std::move(radius);
+    std::vector<double> radius;  // per step, metres (+inf: any reading of the read beams)
+    radius.reserve(robustness->steps.size());
+    for (const explain::CertifiedRadius& r : robustness->steps) radius.push_back(r.radius);
+    j["radius"] = packed_doubles(radius);
     j["radius_statement"] = explain::kCertifiedRadiusStatement;
   } else {
     j["radius"] = nullptr;

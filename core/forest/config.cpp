@@ -1,5 +1,7 @@
 #include "core/forest/config.hpp"
 
+#include <string>
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -14,6 +16,7 @@ namespace {
 constexpr double kMaxCoordinate = 1e6;
 constexpr double kMaxLength = 1e3;
 constexpr int kMaxCount = 1'000'000;
+constexpr double kMaxPlacementChecks = 1e9;
 
 // `allow_empty`: min == max is a valid degenerate range (e.g. every tree of one radius).
 void read_interval(JsonFields& parent, const char* key, Interval& out, double lo, double hi,
@@ -52,6 +55,12 @@ ForestConfig forest_config_from_json(const nlohmann::json& json, const std::stri
   f.read("nb_directions", c.nb_directions, 1, 360);
   f.read("max_tree_speed", c.max_tree_speed, 0, kMaxLength);
   f.read("max_steps", c.max_steps, 1, 1'000'000'000);
+  std::string score = "study";
+  f.read("tpg_score", score);
+  if (score == "progress")
+    c.tpg_score = TpgScore::kProgress;
+  else if (score != "study")
+    f.fail("tpg_score", "expected \"study\" or \"progress\", got \"" + score + "\"");
   f.reject_unknown();
 
   // The UAV starts at the origin: it must start inside the area, below the goal line.
@@ -68,6 +77,17 @@ ForestConfig forest_config_from_json(const nlohmann::json& json, const std::stri
     f.fail("nb_actions",
            "must be a multiple of nb_directions (" + std::to_string(c.nb_directions) + ")");
   }
+  // Placing a tree checks each try against every tree placed so far: bound the work per forest
+  // (the study's forests need about 10^5 checks; a forest is generated for every episode).
+  const double placement_checks =
+      static_cast<double>(c.n_trees) * c.n_trees * static_cast<double>(c.max_spawn_attempts);
+  if (placement_checks > kMaxPlacementChecks) {
+    f.fail("max_spawn_attempts",
+           "n_trees^2 * max_spawn_attempts = " +
+               std::to_string(static_cast<long long>(placement_checks)) +
+               " placement checks per forest, above the bound of 10^9 (a forest would take "
+               "minutes to hours): lower either");
+  }
   // One reflection per step must bring a moving tree back inside (see move_trees).
   if (c.max_tree_speed * c.sim_step > c.x_lim.max - c.x_lim.min) {
     f.fail("max_tree_speed", "max_tree_speed * sim_step exceeds the width of x_lim");
@@ -81,7 +101,7 @@ ForestConfig load_forest_config(const std::filesystem::path& path) {
 
 nlohmann::json forest_config_to_json(const ForestConfig& c) {
   auto interval = [](const Interval& i) { return nlohmann::json{{"min", i.min}, {"max", i.max}}; };
-  return nlohmann::json{
+  nlohmann::json j{
       {"version", c.version},
       {"sim_step", c.sim_step},
       {"x_lim", interval(c.x_lim)},
@@ -102,6 +122,9 @@ nlohmann::json forest_config_to_json(const ForestConfig& c) {
       {"max_tree_speed", c.max_tree_speed},
       {"max_steps", c.max_steps},
   };
+  // Written only when not the study's, so configs and provenance made before it read the same.
+  if (c.tpg_score == TpgScore::kProgress) j["tpg_score"] = "progress";
+  return j;
 }
 
 }  // namespace tpgx::forest

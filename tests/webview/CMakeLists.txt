@@ -26,6 +26,7 @@ if(TPGX_NODE)
                    --fixtures ${TPGX_SHARED_DIR}/fixtures/gegelati
                    --env ${CMAKE_SOURCE_DIR}/examples/envs/static50.json
                    --examples ${CMAKE_SOURCE_DIR}/examples
+                   --ppo ${CMAKE_SOURCE_DIR}/examples/agents/ppo_static50.json
                    --out ${TPGX_BROWSER_DIR}
                    --screenshot ${CMAKE_BINARY_DIR}/webview-screenshot.png)
 else()

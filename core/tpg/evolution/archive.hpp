@@ -3,6 +3,7 @@
 // mutated program must bid differently (beyond a tolerance) from every archived program on the
 // archived observations. NaN and infinities count as behaviours too (GEGELATI let them pass).
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -10,6 +11,12 @@
 #include "core/tpg/agent.hpp"
 
 namespace tpgx::tpg {
+
+// How the uniqueness test compares a new bid with an archived one (within the tolerance).
+enum class BidMatch {
+  kNonFiniteAlike,  // default rules: NaN matches NaN and an infinity the same infinity
+  kGegelati,        // GEGELATI's |a - b| <= tolerance: a NaN or infinite bid never matches
+};
 
 struct ArchiveRecord {
   std::uint32_t observation = 0;  // index into Archive::observations()
@@ -26,14 +33,19 @@ class Archive {
   void add(const std::vector<std::vector<double>>& observations,
            const std::vector<ArchiveRecord>& records);
   // True when no archived program has the same bids as `program` on its archived observations.
-  bool is_unique(const Agent& shape, const Program& program, double tolerance = 1e-4) const;
+  bool is_unique(const Agent& shape, const Program& program, double tolerance = 1e-4,
+                 BidMatch match = BidMatch::kNonFiniteAlike) const;
 
   std::size_t size() const { return records_.size(); }
   const std::vector<std::vector<double>>& observations() const { return observations_; }
   const std::vector<ArchiveRecord>& records() const { return records_; }
 
   nlohmann::json to_json() const;
-  static Archive from_json(const nlohmann::json& j);
+  // Checks every field against the run (capacity = archiveSize, observations of the
+  // environment's size, record indices in range); throws tpgx::ConfigError
+  // "ORIGIN: field 'archive.FIELD': reason".
+  static Archive from_json(const nlohmann::json& j, const std::string& origin, std::size_t capacity,
+                           int observation_size);
 
  private:
   std::size_t capacity_;

@@ -1,9 +1,11 @@
 #include "core/tpg/evolution/population.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "core/tpg/agent_file.hpp"
+#include "core/tpg/evolution/gegelati_population.hpp"
 #include "core/util/json_config.hpp"
 
 namespace tpgx::tpg {
@@ -32,6 +34,17 @@ std::vector<std::uint32_t> Population::root_teams() const {
   return roots;
 }
 
+std::vector<std::uint32_t> Population::root_actions() const {
+  std::vector<char> incoming(graph.actions.size(), 0);
+  for (const Team& t : graph.teams)
+    for (const Edge& e : t.edges)
+      if (!e.destination.is_team()) incoming[e.destination.index] = 1;
+  std::vector<std::uint32_t> roots;
+  for (std::uint32_t i = 0; i < graph.actions.size(); ++i)
+    if (!incoming[i]) roots.push_back(i);
+  return roots;
+}
+
 std::uint32_t Population::add_team(Team team) {
   graph.teams.push_back(std::move(team));
   teams.push_back({next_uid++, 0.0, 0});
@@ -48,6 +61,19 @@ int Population::team_of_uid(std::uint64_t uid) const {
   for (std::size_t i = 0; i < teams.size(); ++i)
     if (teams[i].uid == uid) return static_cast<int>(i);
   return -1;
+}
+
+std::optional<VertexRef> Population::vertex_of_uid(std::uint64_t uid) const {
+  if (const int team = team_of_uid(uid); team >= 0)
+    return VertexRef{VertexRef::kTeam, static_cast<std::uint32_t>(team)};
+  for (std::size_t a = 0; a < action_records.size(); ++a)
+    if (action_records[a].uid == uid)
+      return VertexRef{VertexRef::kAction, static_cast<std::uint32_t>(a)};
+  return std::nullopt;
+}
+
+const TeamRecord& Population::record_of(VertexRef vertex) const {
+  return vertex.is_team() ? teams[vertex.index] : action_records[vertex.index];
 }
 
 void Population::append(const Population& other) {
@@ -110,24 +136,95 @@ nlohmann::json Population::to_json() const {
   copy.roots = compute_roots(copy);
   nlohmann::json records = nlohmann::json::array();
   for (const TeamRecord& r : teams) records.push_back({r.uid, r.score_sum, r.evaluations});
-  return {{"graph", agent_to_json(copy)},
-          {"teams", records},
-          {"program_uids", program_uids},
-          {"next_uid", next_uid}};
+  nlohmann::json j = {{"graph", agent_to_json(copy)},
+                      {"teams", records},
+                      {"program_uids", program_uids},
+                      {"next_uid", next_uid}};
+  if (!action_records.empty()) {
+    nlohmann::json actions = nlohmann::json::array();
+    for (const TeamRecord& r : action_records)
+      actions.push_back({r.uid, r.score_sum, r.evaluations});
+    j["action_records"] = actions;
+  }
+  return j;
 }
 
-Population Population::from_json(const nlohmann::json& j) {
+namespace {
+// A checkpoint's population is checked as the agent loader checks an agent: every array parallel
+// to the graph has its length, every uid is unique and below next_uid, every record is sane.
+struct PopulationReader {
+  const std::string& origin;
+  [[noreturn]] void fail(const std::string& field, const std::string& reason) const {
+    throw ConfigError(origin + ": field 'population." + field + "': " + reason);
+  }
+  const nlohmann::json& at(const nlohmann::json& j, const char* key) const {
+    const auto it = j.find(key);
+    if (it == j.end()) fail(key, "missing");
+    return *it;
+  }
+  std::uint64_t uid(const nlohmann::json& v, const std::string& field) const {
+    if (!v.is_number_unsigned()) fail(field, "expected a non-negative integer, got " + v.dump());
+    return v.get<std::uint64_t>();
+  }
+  std::vector<TeamRecord> records(const nlohmann::json& j, const char* key,
+                                  std::size_t expected) const {
+    const nlohmann::json& list = at(j, key);
+    if (!list.is_array() || list.size() != expected)
+      fail(key, "expected an array of " + std::to_string(expected) + " records (one per " +
+                    (std::string(key) == "teams" ? "team" : "action") + " of the graph)");
+    std::vector<TeamRecord> out;
+    out.reserve(expected);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const nlohmann::json& r = list[i];
+      const std::string field = std::string(key) + "[" + std::to_string(i) + "]";
+      if (!r.is_array() || r.size() != 3)
+        fail(field, "expected [uid, score_sum, evaluations], got " + r.dump());
+      if (!r[1].is_number() || !std::isfinite(r[1].get<double>()))
+        fail(field, "score_sum must be a finite number, got " + r[1].dump());
+      if (!r[2].is_number_unsigned() || r[2].get<std::uint64_t>() > (1U << 30))
+        fail(field, "evaluations must be an integer in [0, 2^30], got " + r[2].dump());
+      out.push_back({uid(r[0], field), r[1].get<double>(), r[2].get<int>()});
+    }
+    return out;
+  }
+};
+}  // namespace
+
+Population Population::from_json(const nlohmann::json& j, const std::string& origin) {
+  const PopulationReader in{origin};
+  if (!j.is_object()) throw ConfigError(origin + ": field 'population': expected an object");
   Population p;
-  p.graph = agent_from_json(j.at("graph"), "checkpoint graph");
-  for (const auto& r : j.at("teams"))
-    p.teams.push_back({r.at(0).get<std::uint64_t>(), r.at(1).get<double>(), r.at(2).get<int>()});
-  p.program_uids = j.at("program_uids").get<std::vector<std::uint64_t>>();
-  p.next_uid = j.at("next_uid").get<std::uint64_t>();
+  p.graph = agent_from_json(in.at(j, "graph"), origin + ": field 'population.graph'");
+  p.teams = in.records(j, "teams", p.graph.teams.size());
+  const nlohmann::json& program_uids = in.at(j, "program_uids");
+  if (!program_uids.is_array() || program_uids.size() != p.graph.programs.size())
+    in.fail("program_uids", "expected an array of " + std::to_string(p.graph.programs.size()) +
+                                " uids (one per program of the graph)");
+  for (std::size_t i = 0; i < program_uids.size(); ++i)
+    p.program_uids.push_back(in.uid(program_uids[i], "program_uids[" + std::to_string(i) + "]"));
+  if (j.contains("action_records"))
+    p.action_records = in.records(j, "action_records", p.graph.actions.size());
+  p.next_uid = in.uid(in.at(j, "next_uid"), "next_uid");
+  if (p.next_uid == 0) in.fail("next_uid", "must be at least 1 (uids start at 1)");
+  // Teams and action vertices share one uid space (scores are looked up by uid), programs
+  // another; every uid was handed out before next_uid.
+  std::set<std::uint64_t> vertices, programs;
+  const auto check = [&](std::set<std::uint64_t>& seen, std::uint64_t uid, const char* field) {
+    if (uid == 0 || uid >= p.next_uid)
+      in.fail(field, "uid " + std::to_string(uid) +
+                         " is not in [1, next_uid = " + std::to_string(p.next_uid) + ")");
+    if (!seen.insert(uid).second) in.fail(field, "uid " + std::to_string(uid) + " appears twice");
+  };
+  for (const TeamRecord& r : p.teams) check(vertices, r.uid, "teams");
+  for (const TeamRecord& r : p.action_records) check(vertices, r.uid, "action_records");
+  for (std::uint64_t uid : p.program_uids) check(programs, uid, "program_uids");
   return p;
 }
 
 Population initial_population(const TrainParams& params, const std::vector<std::string>& labels,
                               int observation_size, Rng& rng) {
+  if (params.evolution == EvolutionMode::kGegelati14)
+    return gegelati_initial_population(params, labels, observation_size, rng);
   Population pop;
   pop.graph.instruction_names = study_instruction_names();
   pop.graph.nb_registers = params.nbRegisters;
@@ -172,6 +269,8 @@ Program unique_mutation(const Population& pop, const Program& source, const Trai
   }
   return prog;
 }
+
+}  // namespace
 
 void mutate_team(Population& pop, std::uint32_t child,
                  const std::vector<std::uint32_t>& preexisting, const TrainParams& params,
@@ -231,11 +330,11 @@ void mutate_team(Population& pop, std::uint32_t child,
   }
 }
 
-}  // namespace
-
-void populate(Population& pop, const TrainParams& params, const Archive& archive, Rng& rng) {
+int populate(Population& pop, const TrainParams& params, const Archive& archive, Rng& rng) {
+  if (params.evolution == EvolutionMode::kGegelati14)
+    return gegelati_populate(pop, params, archive, rng);
   const std::vector<std::uint32_t> parents = pop.root_teams();
-  if (parents.empty()) return;
+  if (parents.empty()) return 0;
   std::vector<std::uint32_t> preexisting(pop.graph.teams.size());
   for (std::uint32_t i = 0; i < preexisting.size(); ++i) preexisting[i] = i;
   std::size_t nb_roots = parents.size();
@@ -250,6 +349,7 @@ void populate(Population& pop, const TrainParams& params, const Archive& archive
     // A child that points to a root team turns it into an inner team.
     nb_roots = pop.root_teams().size();
   }
+  return 0;
 }
 
 }  // namespace tpgx::tpg
