@@ -1,8 +1,11 @@
 // tpg-explain trace / stats / why: decision traces, usage statistics, attribution (explain/).
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -23,6 +26,7 @@
 #include "explain/ppo_attribution.hpp"
 #include "explain/ppo_trace.hpp"
 #include "explain/program_formula.hpp"
+#include "explain/robustness.hpp"
 #include "explain/stats.hpp"
 #include "explain/trace.hpp"
 #include "explain/trace_compare.hpp"
@@ -33,12 +37,7 @@ namespace {
 
 using namespace tpgx::explain;
 
-// Short, readable numbers for text reports (files keep every digit).
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string num(double v) { return short_number(v); }
 
 std::string id_list(const std::vector<std::uint32_t>& ids, const char* prefix,
                     std::size_t cap = 40) {
@@ -333,6 +332,25 @@ std::string why_text(const tpg::Agent* agent, const EpisodeTrace& t, const StepE
   return out.str();
 }
 
+// The step's certified radius beside the nearest action change the thresholds found.
+std::string certified_radius_text(const EpisodeTrace& t, const StepExplanation& e,
+                                  const CertifiedRadius& r) {
+  std::ostringstream out;
+  out << "certified radius: " << num(r.radius) << " m";
+  if (r.limited)
+    out << " (the proof fails above it at T" << r.limiting_team << ", edge " << r.limiting_edge
+        << ")";
+  out << ": " << kCertifiedRadiusStatement << "\n";
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const BeamThreshold& th : e.thresholds)
+    for (const Crossing* c : {&th.lower, &th.upper})
+      if (c->found) nearest = std::min(nearest, std::abs(c->threshold - th.value));
+  if (std::isfinite(nearest))
+    out << "  the nearest single-beam change of action found is "
+        << num(nearest * t.config.lidar_range) << " m away\n";
+  return out.str();
+}
+
 // The agent of `why`: given once (positional or --agent), or not at all.
 std::string why_agent_path(const WhyArgs& a) {
   if (!a.agent_positional.empty() && !a.agent_option.empty() &&
@@ -351,11 +369,22 @@ int explain_and_print(const WhyArgs& a, const tpg::Agent* agent, const EpisodeTr
     if (!agent) throw ConfigError("why --fidelity needs the trace's AGENT");
     fidelity = fidelity_check(tpg::compile_agent(*agent), trace, 3, {});
   }
-  // The certified radius of issue 20 plugs in here (answer_decision's last argument).
-  const DecisionAnswer answer = answer_decision(trace, e, trace_input_names(trace));
-  const std::string json = why_to_json(agent, trace, e, fragile, fidelity, &answer).dump(1) + "\n";
+  // The certified radius (issue 20) needs the agent and metres: a forest trace's, not recorded
+  // observations of another environment.
+  std::optional<CertifiedRadius> radius;
+  if (agent && trace.has_environment) radius = DecisionCertifier(*agent, trace).certify(e.step);
+  const DecisionAnswer answer =
+      answer_decision(trace, e, trace_input_names(trace),
+                      radius ? std::optional<double>(radius->radius) : std::nullopt);
+  nlohmann::ordered_json doc = why_to_json(agent, trace, e, fragile, fidelity, &answer);
+  std::string text = why_text(agent, trace, e, answer, fragile, fidelity);
+  if (radius) {
+    doc["certified_radius"] = certified_radius_json(*radius);
+    text += certified_radius_text(trace, e, *radius);
+  }
+  const std::string json = doc.dump(1) + "\n";
   if (!a.output.empty()) write_file_atomic(a.output, json);
-  std::cout << (a.json ? json : why_text(agent, trace, e, answer, fragile, fidelity));
+  std::cout << (a.json ? json : text);
   return kOk;
 }
 
@@ -464,8 +493,7 @@ int run_why_ppo(const WhyArgs& a, const EpisodeTrace& trace, const std::string& 
 }
 
 int run_why(const WhyArgs& a) {
-  refuse_output_over_input(a.output,
-                           {a.trace, a.agent_positional, a.agent_option, a.observations});
+  refuse_output_over_input(a.output, {a.trace, a.agent_positional, a.agent_option, a.observations});
   if (!a.observations.empty()) return run_why_observations(a);
   if (a.row >= 0)
     throw ConfigError("why --row needs --observations OBS.csv (use --step for a trace)");
@@ -475,13 +503,8 @@ int run_why(const WhyArgs& a) {
   if (!agent_path.empty() && ppo::is_model_file(agent_path))
     throw ConfigError(agent_path + ": a PPO model, but " + a.trace + " is a TPG agent's trace");
   std::unique_ptr<tpg::Agent> agent;
-  if (!agent_path.empty()) {
-    agent = std::make_unique<tpg::Agent>(load_agent_argument(agent_path));
-    const std::string hash = tpg::agent_hash(*agent);
-    if (hash != trace.agent_hash)
-      throw ConfigError(agent_path + ": agent hash " + hash + " is not the trace's (" +
-                        trace.agent_hash + ")");
-  }
+  if (!agent_path.empty())
+    agent = std::make_unique<tpg::Agent>(load_trace_agent(agent_path, trace));
   if (trace.steps.empty()) throw ConfigError(a.trace + ": the trace has no step");
   std::size_t step = 0;
   if (a.step >= 0) {

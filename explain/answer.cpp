@@ -82,9 +82,14 @@ std::string paragraph(const DecisionAnswer& a, const InputNames& names) {
   } else if (a.has_attribution && a.read_beam_count > 0) {
     t += " No single read beam changes the action anywhere in its range.";
   }
-  if (a.certified_radius)
-    t += " Certified: no change of the read beams by less than " +
-         answer_metres(*a.certified_radius) + " each can change this decision.";
+  if (a.certified_radius) {
+    if (std::isinf(*a.certified_radius))
+      t += " Certified: no reading of the read beams within the LiDAR range can change this "
+           "decision.";
+    else
+      t += " Certified: no change of the read beams by less than " +
+           answer_metres(*a.certified_radius) + " each can change this decision.";
+  }
   return t;
 }
 

@@ -17,6 +17,7 @@ add_custom_command(
 add_library(tpgx_webview STATIC
   base64.cpp
   report_data.cpp
+  report_timeline.cpp
   report_page.cpp
   report.cpp
   trace_trajectory.cpp

@@ -12,7 +12,9 @@
 #include "explain/importance.hpp"
 #include "explain/ppo_attribution.hpp"
 #include "explain/ppo_trace.hpp"
+#include "explain/robustness.hpp"
 #include "explain/trace.hpp"
+#include "explain/whatif.hpp"
 #include "render/graph_dot.hpp"
 #include "render/importance_chart.hpp"
 #include "render/png_writer.hpp"
@@ -154,17 +156,22 @@ PpoPart ppo_part(const ppo::PpoModel& model, const std::string& origin,
 }
 
 // The TPG decisions the page explains (the fragile ones, then evenly spaced others up to the
-// cap), each with its answer paragraph. Returns the fragile steps.
+// cap), each with its answer paragraph (which states the step's certified radius when
+// `robustness` has it). Returns the fragile steps.
 std::vector<std::size_t> explain_tpg_steps(const tpg::Agent& agent,
                                            const explain::EpisodeTrace& trace,
                                            const ReportOptions& o, const explain::InputNames& names,
+                                           const explain::RobustnessSummary* robustness,
                                            ReportParts& parts) {
   parts.fragile = explain::fragile_steps(trace, o.fragile_count);
   std::vector<std::size_t> fragile = fragile_indices(parts.fragile);
   parts.explanations = explain_steps(
       agent, trace, explained_steps(trace.steps.size(), fragile, o.explained_steps_cap));
-  for (const explain::StepExplanation& e : parts.explanations)
-    parts.answers.push_back(explain::answer_decision(trace, e, names));
+  for (const explain::StepExplanation& e : parts.explanations) {
+    std::optional<double> radius;
+    if (robustness && e.step < robustness->steps.size()) radius = robustness->steps[e.step].radius;
+    parts.answers.push_back(explain::answer_decision(trace, e, names, radius));
+  }
   return fragile;
 }
 
@@ -205,8 +212,23 @@ ReportFiles build_report(const tpg::Agent& agent, const forest::ForestConfig& co
   parts.agent = &agent;
   parts.agent_origin = o.agent_origin;
   parts.stats = &stats;
+  // The timeline strip's data (webview/report_timeline.hpp).
+  std::optional<explain::RobustnessSummary> robustness;
+  if (o.robustness) robustness = explain::certify_episode(agent, trace);
+  std::optional<explain::WhatifResult> whatif;
+  const bool collision = trace.outcome == forest::Outcome::Collision;
+  if (o.whatif == ReportOptions::Whatif::kOn ||
+      (o.whatif == ReportOptions::Whatif::kAuto && collision)) {
+    explain::WhatifOptions w;
+    w.hold = o.whatif_hold;
+    w.threads = o.threads;
+    whatif = explain::whatif(agent, trace, w);
+  }
+  parts.robustness = robustness ? &*robustness : nullptr;
+  parts.whatif = whatif ? &*whatif : nullptr;
   const explain::InputNames names = explain::trace_input_names(trace);
-  const std::vector<std::size_t> fragile = explain_tpg_steps(agent, trace, o, names, parts);
+  const std::vector<std::size_t> fragile =
+      explain_tpg_steps(agent, trace, o, names, parts.robustness, parts);
 
   ReportFiles out;
   out.steps = trace.steps.size();
@@ -274,7 +296,7 @@ ReportFiles build_observation_report(const tpg::Agent& agent, const ObservationT
       "over episodes are left out. Inputs are named x0, x1, ...; attribution removes an input "
       "by setting it to 1.0 and thresholds are searched in [0, 1], as for the drone forest.");
   const explain::InputNames names = explain::trace_input_names(trace);
-  explain_tpg_steps(agent, trace, o, names, parts);
+  explain_tpg_steps(agent, trace, o, names, nullptr, parts);
   ReportFiles out;
   out.steps = trace.steps.size();
   out.explained_steps = parts.explanations.size();
@@ -295,7 +317,7 @@ void write_report_files(const ReportFiles& report, const std::filesystem::path& 
 // Replacing `dir` deletes what it holds: only a previous report (its files, nothing else) or an
 // empty directory may go without --force.
 void check_report_directory(const std::filesystem::path& dir) {
-  const std::set<std::string> ours = {"index.html", "report.js",      "report.css",   kGraphFile,
+  const std::set<std::string> ours = {"index.html", "report.js",     "report.css",   kGraphFile,
                                       kImageFile,   kWholeGraphFile, kImportanceFile};
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) return;  // absent (or a file: refused on write)

@@ -14,6 +14,7 @@
 #include "explain/json_values.hpp"
 #include "explain/program_formula.hpp"
 #include "webview/base64.hpp"
+#include "webview/report_timeline.hpp"
 
 namespace tpgx::webview {
 namespace {
@@ -364,7 +365,8 @@ ojson report_data(const ReportParts& p) {
   } else {
     j["ppo"] = nullptr;
   }
-  j["timeline"] = nullptr;  // issue 20's strip (critical steps, certified radii) plugs in here
+  j["timeline"] =
+      p.robustness || p.whatif ? timeline_json(t, p.robustness, p.whatif) : ojson(nullptr);
   return j;
 }
 

@@ -16,8 +16,10 @@
 #include "explain/answer.hpp"
 #include "explain/attribution.hpp"
 #include "explain/ppo_attribution.hpp"
+#include "explain/robustness.hpp"
 #include "explain/stats.hpp"
 #include "explain/trace.hpp"
+#include "explain/whatif.hpp"
 #include "render/trajectory_scene.hpp"
 
 namespace tpgx::webview {
@@ -54,6 +56,10 @@ struct ReportParts {
   std::string importance_svg, importance_scope;  // the rose and beeswarm, and over what
   const PpoPart* ppo = nullptr;
   std::vector<std::string> notes;  // what the report leaves out, and why
+  // The timeline strip (webview/report_timeline.hpp), of a simulated TPG episode; either may be
+  // null (both null: no strip, "timeline" is null).
+  const explain::RobustnessSummary* robustness = nullptr;
+  const explain::WhatifResult* whatif = nullptr;
 };
 
 nlohmann::ordered_json report_data(const ReportParts& parts);

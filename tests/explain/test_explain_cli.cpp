@@ -251,7 +251,15 @@ TEST_F(ExplainCli, AnswerParagraphIsMadeOfTheTablesNumbers) {
       EXPECT_NE(text.find(answer_metres(metres)), std::string::npos) << text;
       ++checked_flips;
     }
-    EXPECT_TRUE(answer["certified_radius"].is_null());
+    // With the agent, the paragraph ends with the step's certified radius (issue 20): the same
+    // number as the document's certified_radius object.
+    ASSERT_TRUE(why.contains("certified_radius")) << args;
+    EXPECT_EQ(answer["certified_radius"], why["certified_radius"]["radius"]);
+    const double radius = JsonReader(answer["certified_radius"], "r").number();
+    EXPECT_NE(text.find(std::isinf(radius) ? std::string("no reading of the read beams")
+                                           : "less than " + answer_metres(radius) + " each"),
+              std::string::npos)
+        << text;
     // Every edge carries its program as a formula.
     for (const auto& e : last["edges"])
       EXPECT_NE(e["formula"]["exact"].get<std::string>().find("bid = "), std::string::npos);
