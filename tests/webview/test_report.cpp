@@ -18,6 +18,7 @@
 #include "explain/episode.hpp"
 #include "explain/json_values.hpp"
 #include "explain/ppo_trace.hpp"
+#include "explain/robustness.hpp"
 #include "explain/synthetic_agent.hpp"
 #include "explain/trace.hpp"
 #include "tests/common/fixtures.hpp"
@@ -218,6 +219,7 @@ TEST(WriteReport, WritesTheWholeDirectoryAndReplacesIt) {
   write_file_atomic(dir / "stale.txt", "old");
   webview::ReportOptions options;
   options.explained_steps_cap = 2;
+  options.replace_foreign = true;  // stale.txt is no report's file: replacing it needs --force
   const webview::ReportFiles report =
       webview::write_report(explain::make_random_agent(3), static50(), options, dir);
   for (const char* name : {"index.html", "report.js", "report.css", "graph.svg", "graph-whole.svg",
@@ -260,10 +262,14 @@ TEST(BuildReport, AnswersAreExplainsParagraphs) {
   const json data = embedded_data(file_of(report, "index.html"));
   const explain::EpisodeTrace trace = explain::trace_episode(agent, static50(), 2, 0);
   ASSERT_GT(data["answers"].size(), 0u);
+  explain::DecisionCertifier certifier(agent, trace);
   for (const json& a : data["answers"]) {
     const std::size_t k = a[0];
     const explain::StepExplanation e = explain::explain_step(&agent, trace, k);
-    EXPECT_EQ(a[1], explain::answer_decision(trace, e, explain::trace_input_names(trace)).text);
+    // With the certified radii (the default), each paragraph ends with its step's radius.
+    const double radius = certifier.certify(k).radius;
+    EXPECT_EQ(a[1],
+              explain::answer_decision(trace, e, explain::trace_input_names(trace), radius).text);
   }
 }
 
