@@ -59,6 +59,8 @@ if(TARGET tpgx_codegen)
     set(out ${TPGX_BENCH_GEN}/${prefix})
     add_custom_command(
       OUTPUT ${out}/${prefix}.c ${out}/${prefix}.h
+      # codegen writes DIR itself but, as every -o, refuses a missing parent folder.
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${TPGX_BENCH_GEN}
       COMMAND tpg-explain codegen ${agent} -o ${out} --name ${prefix} --all-roots --arm-gcc none
               ${ARGN}
       DEPENDS tpg-explain ${agent}
