@@ -89,9 +89,11 @@ TEST_F(RenderCli, DotWritesEveryFormatByExtension) {
 TEST_F(RenderCli, DotRejectsBadInputWithStatus2) {
   EXPECT_EQ(run("dot " + quoted(agent_) + " -o " + quoted(path("g.jpg"))), 2);
   EXPECT_NE(err_.find(".jpg"), std::string::npos);
-  EXPECT_EQ(run("dot " + quoted(agent_) + " -o " + quoted(path("g.svg")) + " --root 5"), 2);
+  EXPECT_EQ(run("dot " + quoted(agent_) + " -o " + quoted(path("g.svg")) +
+                " --subgraph reachable --root 5"),
+            2);
   EXPECT_NE(err_.find("root 5"), std::string::npos);
-  EXPECT_EQ(run("dot " + quoted(agent_) + " -o " + quoted(path("g.svg")) + " --subgraph visited"),
+  EXPECT_EQ(run("dot " + quoted(agent_) + " -o " + quoted(path("g.svg")) + " --subgraph nearby"),
             2);
   EXPECT_FALSE(fs::exists(path("g.svg")));
 }
