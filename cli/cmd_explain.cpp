@@ -28,6 +28,7 @@
 #include "explain/program_formula.hpp"
 #include "explain/robustness.hpp"
 #include "explain/stats.hpp"
+#include "explain/why_document.hpp"
 #include "explain/trace.hpp"
 #include "explain/trace_compare.hpp"
 #include "explain/trace_json.hpp"
@@ -369,19 +370,10 @@ int explain_and_print(const WhyArgs& a, const tpg::Agent* agent, const EpisodeTr
     if (!agent) throw ConfigError("why --fidelity needs the trace's AGENT");
     fidelity = fidelity_check(tpg::compile_agent(*agent), trace, 3, {});
   }
-  // The certified radius (issue 20) needs the agent and metres: a forest trace's, not recorded
-  // observations of another environment.
-  std::optional<CertifiedRadius> radius;
-  if (agent && trace.has_environment) radius = DecisionCertifier(*agent, trace).certify(e.step);
-  const DecisionAnswer answer =
-      answer_decision(trace, e, trace_input_names(trace),
-                      radius ? std::optional<double>(radius->radius) : std::nullopt);
-  nlohmann::ordered_json doc = why_to_json(agent, trace, e, fragile, fidelity, &answer);
-  std::string text = why_text(agent, trace, e, answer, fragile, fidelity);
-  if (radius) {
-    doc["certified_radius"] = certified_radius_json(*radius);
-    text += certified_radius_text(trace, e, *radius);
-  }
+  const WhyDocument d = why_document(agent, trace, e, fragile, fidelity);
+  std::string text = why_text(agent, trace, e, d.answer, fragile, fidelity);
+  if (d.radius) text += certified_radius_text(trace, e, *d.radius);
+  const nlohmann::ordered_json& doc = d.json;
   const std::string json = doc.dump(1) + "\n";
   if (!a.output.empty()) write_file_atomic(a.output, json);
   std::cout << (a.json ? json : text);

@@ -263,8 +263,11 @@ int run_eval(const EvalOptions& o) {
     j["agent"] = o.agent;
     j["env"] = o.env;
     j["seeds"] = {seeds.first, seeds.last};
-    j["lidar_noise"] = {
-        {"sigma", o.noise.sigma}, {"dropout", o.noise.dropout}, {"seed", o.noise.seed}};
+    // Only when the scans were perturbed: a plain evaluation's document is the one every other
+    // producer of it writes (the Python module's evaluate).
+    if (o.noise.sigma > 0 || o.noise.dropout > 0)
+      j["lidar_noise"] = {
+          {"sigma", o.noise.sigma}, {"dropout", o.noise.dropout}, {"seed", o.noise.seed}};
     std::cout << j.dump(1) << "\n";
     return kOk;
   }

@@ -12,6 +12,7 @@ add_library(tpgx_explain STATIC
   stats.cpp
   attribution.cpp
   answer.cpp
+  why_document.cpp
   importance.cpp
   synthetic_agent.cpp
   ppo_attribution.cpp

@@ -17,9 +17,11 @@
 #include "core/util/json_config.hpp"
 #include "explain/attribution.hpp"
 #include "explain/episode.hpp"
+#include "explain/importance.hpp"
 #include "explain/stats.hpp"
 #include "explain/trace.hpp"
 #include "explain/trace_json.hpp"
+#include "explain/why_document.hpp"
 #include "python/src/bindings.hpp"
 #include "python/src/py_convert.hpp"
 
@@ -128,7 +130,12 @@ class PyAgent {
       e = explain::explain_step(&agent_, t, k);
       if (fidelity) rows = explain::fidelity_check(compiled_, t, 3, {});
     }
-    return json_to_python(explain::why_to_json(&agent_, t, e, fragile_list, rows));
+    nlohmann::ordered_json doc;
+    {
+      py::gil_scoped_release release;
+      doc = explain::why_document(&agent_, t, e, fragile_list, rows).json;
+    }
+    return json_to_python(doc);
   }
 
   py::object evaluate(py::handle config, py::handle seeds, py::handle root, int threads) const {
@@ -147,6 +154,8 @@ class PyAgent {
     {
       py::gil_scoped_release release;
       s = explain::collect_stats(agent_, c, range, r);
+      // As `tpg-explain stats` gives it by default: with the global beam importance.
+      s.importance = explain::collect_importance(agent_, c, range, r);
     }
     return json_to_python(explain::stats_to_json(agent_, s));
   }

@@ -77,7 +77,9 @@ def test_trace_equals_the_cli_trace(agent50, tmp_path):
     env = tx.ForestEnv(STATIC50)
     obs, _ = env.reset(seed=3)
     for step in trace["steps"]:
-        assert np.array_equal(obs, step["observation"])
+        # Trace version 2 keeps the distances; the observation is distance / range, as the
+        # simulator computes it.
+        assert np.array_equal(obs, np.asarray(step["distances"]) / trace["env"]["lidar_range"])
         assert agent50.act(obs) == step["action"]
         obs, *_ = env.step(step["action"])
 
