@@ -125,6 +125,17 @@ const T* Mlp<T>::forward(const T* input, int n) {
 }
 
 template <class T>
+const T* Mlp<T>::transposed_weights(int l) {
+  const int in = sizes_[l], out = sizes_[l + 1];
+  const T* weights = params_.data() + weight_offset(l);
+  T* wt = work_->transposed[l].data();
+  for (int o = 0; o < out; ++o)
+    for (int i = 0; i < in; ++i)
+      wt[i + static_cast<std::size_t>(o) * in] = weights[o + static_cast<std::size_t>(i) * out];
+  return wt;
+}
+
+template <class T>
 void Mlp<T>::backward(const T* grad_output, T* grad) {
   Workspace& w = *work_;
   const int n = w.n;
@@ -138,11 +149,7 @@ void Mlp<T>::backward(const T* grad_output, T* grad) {
     k.row_sums(out, n, d_out, grad + bias_offset(l));
     if (l == 0) break;
     // d_in = W^T d_out, with W^T laid out so its lanes are contiguous.
-    const T* weights = params_.data() + weight_offset(l);
-    T* wt = w.transposed[l].data();
-    for (int o = 0; o < out; ++o)
-      for (int i = 0; i < in; ++i)
-        wt[i + static_cast<std::size_t>(o) * in] = weights[o + static_cast<std::size_t>(i) * out];
+    const T* wt = transposed_weights(l);
     T* d_in = w.delta[l - 1].data();
     k.gemm(in, n, out, wt, in, d_out, 1, out, d_in, in);
     k.activation_backward(in, n, w.act[l - 1].data(), activation_, d_in);
@@ -157,11 +164,7 @@ void Mlp<T>::input_gradient(const T* grad_output, T* grad_input) {
   for (int l = layers() - 1; l >= 0; --l) {
     const int in = sizes_[l], out = sizes_[l + 1];
     const T* d_out = l == layers() - 1 ? grad_output : w.delta[l].data();
-    const T* weights = params_.data() + weight_offset(l);
-    T* wt = w.transposed[l].data();
-    for (int o = 0; o < out; ++o)
-      for (int i = 0; i < in; ++i)
-        wt[i + static_cast<std::size_t>(o) * in] = weights[o + static_cast<std::size_t>(i) * out];
+    const T* wt = transposed_weights(l);
     T* d_in = l == 0 ? grad_input : w.delta[l - 1].data();
     k.gemm(in, n, out, wt, in, d_out, 1, out, d_in, in);
     if (l > 0) k.activation_backward(in, n, w.act[l - 1].data(), activation_, d_in);

@@ -53,6 +53,8 @@ class Mlp {
 
  private:
   struct Workspace;
+  // Layer l's weights transposed into the workspace (lanes contiguous for d_in = W^T d_out).
+  const T* transposed_weights(int l);
   std::vector<int> sizes_;
   Activation activation_;
   std::vector<std::size_t> offsets_;
