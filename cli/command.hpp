@@ -3,6 +3,8 @@
 // that adds its CLI11 subcommand(s) and the function to run when chosen. main.cpp lists them.
 #include <CLI/CLI.hpp>
 
+#include "cli/exit_status.hpp"
+
 #include <algorithm>
 #include <functional>
 #include <string>
@@ -17,13 +19,6 @@ inline int worker_threads(int requested) {
                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-// Exit statuses a script can test.
-enum ExitCode : int {
-  kOk = 0,
-  kFailure = 1,   // the work ran and its answer is "no" (verification failed, ...)
-  kBadInput = 2,  // a bad or missing file, field or argument
-  kInternal = 3,  // an unexpected error
-};
 
 struct Registry {
   struct Entry {

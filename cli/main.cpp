@@ -5,7 +5,6 @@
 
 #include "cli/command.hpp"
 #include "cli/process_context.hpp"
-#include "core/util/json_config.hpp"
 #include "core/util/memory_policy.hpp"
 
 namespace {
@@ -57,15 +56,12 @@ int main(int argc, char** argv) {
     } catch (const AgreedError& e) {
       err << "error: " << e.what() << "\n";  // every process has it: rank 0 says it
       return kBadInput;
-    } catch (const tpgx::ConfigError& e) {
-      std::cerr << rank_prefix(session) << "error: " << e.what() << "\n";
+    } catch (...) {
+      const Failure failure = classify_failure(std::current_exception());
+      std::cerr << rank_prefix(session) << "error: " << failure.message << "\n";
       // Alone in a job (the others are computing on): end them all rather than let them wait.
-      if (session.size() > 1) session.abort(kBadInput);
-      return kBadInput;
-    } catch (const std::exception& e) {
-      std::cerr << rank_prefix(session) << "error: " << e.what() << "\n";
-      if (session.size() > 1) session.abort(kInternal);
-      return kInternal;
+      if (session.size() > 1) session.abort(failure.status);
+      return failure.status;
     }
   }
   std::cerr << app.help();

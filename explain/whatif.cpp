@@ -3,14 +3,13 @@
 #include <algorithm>
 #include <atomic>
 #include <bit>
-#include <exception>
 #include <mutex>
-#include <thread>
 
 #include "core/forest/actions.hpp"
 #include "core/tpg/compiled_agent.hpp"
 #include "core/tpg/decision.hpp"
 #include "core/util/json_config.hpp"
+#include "core/util/thread_pool.hpp"
 #include "explain/episode.hpp"
 #include "explain/json_values.hpp"
 #include "explain/prune.hpp"
@@ -225,31 +224,6 @@ void summarise_step(StepWhatif& s) {
   s.agent_among_best = own == s.best_score;
 }
 
-// Runs fn(i) for i in [0, count) on `threads` threads; the first exception is rethrown.
-template <class MakeWorker>
-void parallel_steps(std::size_t count, int threads, MakeWorker make_worker) {
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto body = [&](int thread) {
-    try {
-      auto work = make_worker(thread);
-      for (std::size_t i = next++; i < count; i = next++) work(i);
-    } catch (...) {
-      const std::lock_guard<std::mutex> lock(error_mutex);
-      if (!error) error = std::current_exception();
-      next = count;
-    }
-  };
-  std::vector<std::thread> pool;
-  const int n =
-      std::max(1, std::min<int>(threads, static_cast<int>(std::max<std::size_t>(count, 1))));
-  for (int t = 1; t < n; ++t) pool.emplace_back(body, t);
-  body(0);
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-}
-
 const char* outcome_text(forest::Outcome o) { return forest::outcome_name(o); }
 
 ojson outcome_json(const AlternativeOutcome& o) {
@@ -332,7 +306,8 @@ WhatifResult whatif(const tpg::Agent& agent, const EpisodeTrace& trace,
   std::vector<RolloutCounts> counts(static_cast<std::size_t>(std::max(1, options.threads)));
   std::atomic<std::size_t> done{0};
   std::mutex progress_mutex;
-  parallel_steps(total, options.threads, [&](int thread) {
+  ThreadPool pool(std::max(1, options.threads));
+  pool.parallel_for(total, [&](int thread) {
     auto roller = std::make_shared<Roller>(rollout, trace, recorded, options);
     auto* slot = &counts[static_cast<std::size_t>(thread)];
     return [&, roller, slot](std::size_t i) {

@@ -4,11 +4,9 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <deque>
 #include <exception>
 #include <functional>
-#include <mutex>
 #include <numeric>
 #include <thread>
 
@@ -21,6 +19,7 @@
 #include "core/util/build_info.hpp"
 #include "core/util/cbor_file.hpp"
 #include "core/util/json_config.hpp"
+#include "core/util/thread_pool.hpp"
 
 namespace tpgx::ppo {
 namespace {
@@ -67,60 +66,6 @@ class PairBarrier {
 
  private:
   std::atomic<unsigned> arrived_{0}, phase_{0};
-};
-
-// One persistent helper thread: run_pair(a, b) runs a here and b there, and returns when both
-// are done (b's exception, if any, is rethrown).
-class Helper {
- public:
-  Helper() : thread_([this] { loop(); }) {}
-  ~Helper() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      quit_ = true;
-    }
-    wake_.notify_all();
-    thread_.join();
-  }
-  void run_pair(const std::function<void()>& here, const std::function<void()>& there) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      job_ = &there;
-      error_ = nullptr;
-    }
-    wake_.notify_all();
-    here();
-    std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [this] { return job_ == nullptr; });
-    if (error_) std::rethrow_exception(error_);
-  }
-
- private:
-  void loop() {
-    std::unique_lock<std::mutex> lock(mutex_);
-    for (;;) {
-      wake_.wait(lock, [this] { return quit_ || job_ != nullptr; });
-      if (quit_) return;
-      const std::function<void()>* job = job_;
-      lock.unlock();
-      std::exception_ptr error;
-      try {
-        (*job)();
-      } catch (...) {
-        error = std::current_exception();
-      }
-      lock.lock();
-      error_ = error;
-      job_ = nullptr;
-      done_.notify_all();
-    }
-  }
-  std::mutex mutex_;
-  std::condition_variable wake_, done_;
-  const std::function<void()>* job_ = nullptr;
-  std::exception_ptr error_;
-  bool quit_ = false;
-  std::thread thread_;
 };
 
 struct EpisodeRecord {
@@ -188,7 +133,7 @@ struct PpoTrainer::Impl {
   } vf;
   PairBarrier barrier;
   double squared_norms[2][2] = {};  // [minibatch parity][policy, value]
-  std::unique_ptr<Helper> helper;
+  std::unique_ptr<ThreadPool> pair;  // with 2 threads: the two halves of each step at once
 
   explicit Impl(const TrainerSetup& s)
       : setup(s),
@@ -238,7 +183,7 @@ struct PpoTrainer::Impl {
     vf.returns.resize(b);
     vf.grad_values.resize(b);
     vf.grad.resize(model.value.parameter_count());
-    if (threads == 2) helper = std::make_unique<Helper>();
+    if (threads == 2) pair = std::make_unique<ThreadPool>(2);
   }
 
   static AdamSettings adam_settings(const PpoConfig& c) {
@@ -246,8 +191,8 @@ struct PpoTrainer::Impl {
   }
 
   void both(const std::function<void()>& a, const std::function<void()>& b) {
-    if (helper) {
-      helper->run_pair(a, b);
+    if (pair) {
+      pair->run(2, [&](int t) { t == 0 ? a() : b(); });
     } else {
       a();
       b();
@@ -393,8 +338,13 @@ struct PpoTrainer::Impl {
       return step;
     };
     long steps = 0;
-    if (helper) {
-      helper->run_pair([&] { steps = side(true); }, [&] { side(false); });
+    if (pair) {
+      pair->run(2, [&](int t) {
+        if (t == 0)
+          steps = side(true);
+        else
+          side(false);
+      });
     } else {
       for (const auto& perm : permutations)
         for (int start = 0; start < n; start += b, ++steps) {

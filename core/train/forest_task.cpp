@@ -1,12 +1,12 @@
 #include "core/train/forest_task.hpp"
 
-#include <atomic>
+#include <algorithm>
 #include <stdexcept>
-#include <thread>
 
 #include "core/forest/actions.hpp"
 #include "core/tpg/compiled_agent.hpp"
 #include "core/tpg/decision.hpp"
+#include "core/util/thread_pool.hpp"
 
 namespace tpgx::train {
 
@@ -41,19 +41,14 @@ EvalSummary evaluate(const forest::ForestConfig& config, std::uint64_t first, st
   if (last < first) throw std::invalid_argument("empty seed range");
   EvalSummary s;
   s.episodes.resize(static_cast<std::size_t>(last - first + 1));
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    forest::ForestEnv env(config);
-    const Policy policy = make_policy();
-    forest::NoisyLidar noisy(noise, config.n_lidar_beams, config.lidar_range);
-    forest::NoisyLidar* seen = noise.active() ? &noisy : nullptr;
-    for (std::size_t i = next++; i < s.episodes.size(); i = next++)
-      s.episodes[i] = run_episode(env, first + i, policy, seen);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  ThreadPool pool(std::max(1, threads));
+  pool.parallel_for(s.episodes.size(), [&](int) {
+    return [&, env = forest::ForestEnv(config), policy = make_policy(),
+            noisy = forest::NoisyLidar(noise, config.n_lidar_beams, config.lidar_range)](
+               std::size_t i) mutable {
+      s.episodes[i] = run_episode(env, first + i, policy, noise.active() ? &noisy : nullptr);
+    };
+  });
   double y = 0;
   for (const EpisodeResult& e : s.episodes) {
     y += e.final_y;

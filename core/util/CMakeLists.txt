@@ -17,8 +17,10 @@ add_library(tpgx_util STATIC
   run_table.cpp
   run_statistics.cpp
   graphviz_lock.cpp
+  thread_pool.cpp
   ${TPGX_BUILD_INFO})
 add_dependencies(tpgx_util tpgx_build_info)
 target_include_directories(tpgx_util PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(OpenSSL REQUIRED)
 target_link_libraries(tpgx_util PUBLIC nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)
+target_link_libraries(tpgx_util PUBLIC Threads::Threads)

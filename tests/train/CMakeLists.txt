@@ -9,3 +9,8 @@ target_include_directories(test_learning_curve PRIVATE ${CMAKE_SOURCE_DIR})
 add_dependencies(test_learning_curve tpg-explain)
 tpgx_add_test(test_agent_loading SOURCES test_agent_loading.cpp LIBS tpgx_train)
 target_include_directories(test_agent_loading PRIVATE ${CMAKE_SOURCE_DIR})
+# Worker-thread errors end in main()'s one mapping: cli/exit_status.cpp is compiled in.
+tpgx_add_test(test_worker_errors
+  SOURCES test_worker_errors.cpp ${CMAKE_SOURCE_DIR}/cli/exit_status.cpp
+  LIBS tpgx_train)
+target_include_directories(test_worker_errors PRIVATE ${CMAKE_SOURCE_DIR})

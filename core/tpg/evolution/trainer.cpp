@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <set>
-#include <thread>
 
 #include <mutex>
 
@@ -15,6 +14,7 @@
 #include "core/tpg/evolution/gegelati_population.hpp"
 #include "core/tpg/evolution/result_codec.hpp"
 #include "core/tpg/evolution/selection_rules.hpp"
+#include "core/util/thread_pool.hpp"
 
 namespace tpgx::tpg {
 
@@ -36,16 +36,6 @@ struct Job {
   int iteration;
 };
 
-// Runs `worker` on `threads` threads (the calling one included, never more threads than jobs);
-// each worker takes jobs from a shared counter, so results must be stored by job index.
-template <class Worker>
-void run_workers(int threads, std::size_t jobs, const Worker& worker) {
-  const int n = std::max(1, std::min<int>(threads, static_cast<int>(jobs)));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < n; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-}
 // The jobs this process runs (all of them when it is alone).
 bool runs_here(const JobDistribution* distribution, std::size_t job) {
   return !distribution || distribution->owner(job) == distribution->rank();
@@ -64,7 +54,9 @@ std::uint64_t training_seed(std::uint64_t run_seed, int generation, int iteratio
 }
 
 Trainer::Trainer(TrainerSetup setup)
-    : setup_(std::move(setup)), archive_(static_cast<std::size_t>(setup_.params.archiveSize)) {
+    : setup_(std::move(setup)),
+      pool_(std::make_unique<ThreadPool>(std::max(1, setup_.threads))),
+      archive_(static_cast<std::size_t>(setup_.params.archiveSize)) {
   auto env = setup_.make_environment();
   std::vector<std::string> labels;
   labels.reserve(static_cast<std::size_t>(env->nb_actions()));
@@ -130,19 +122,17 @@ void Trainer::validate(GenerationReport& report) {
   const std::size_t episodes = static_cast<std::size_t>(p.nbValidationEpisodes);
   const CompiledAgent compiled = compile_agent(population_.graph);
   std::vector<double> scores(candidates.size() * episodes);
-  std::atomic<std::size_t> next{0};
-  run_workers(setup_.threads, scores.size(), [&] {
-    auto env = setup_.make_environment();
-    DecisionState state(compiled);
-    for (std::size_t j = next++; j < scores.size(); j = next++) {
-      if (!runs_here(setup_.distribution.get(), j)) continue;
+  pool_->parallel_for(scores.size(), [&](int) {
+    return [&, env = setup_.make_environment(),
+            state = DecisionState(compiled)](std::size_t j) mutable {
+      if (!runs_here(setup_.distribution.get(), j)) return;
       const VertexRef root{VertexRef::kTeam, candidates[j / episodes]};
       env->reset(validation_seed(setup_.run_seed, static_cast<int>(j % episodes)));
       bool done = false;
       for (int step = 0; !done && step < p.maxNbActionsPerEval; ++step)
         done = env->step(decide(compiled, state, root, env->observation()).action_id);
       scores[j] = env->score();
-    }
+    };
   });
   if (JobDistribution* d = setup_.distribution.get()) {
     std::vector<std::string> shared(scores.size());
@@ -210,12 +200,10 @@ void Trainer::evaluate(GenerationReport& report) {
       later += finished_records[k];
     }
   };
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    auto env = setup_.make_environment();
-    DecisionState state(compiled);
-    for (std::size_t j = next++; j < jobs.size(); j = next++) {
-      if (!runs_here(setup_.distribution.get(), j)) continue;
+  pool_->parallel_for(jobs.size(), [&](int) {
+    return [&, env = setup_.make_environment(),
+            state = DecisionState(compiled)](std::size_t j) mutable {
+      if (!runs_here(setup_.distribution.get(), j)) return;
       const Job& job = jobs[j];
       Rng rng(hash_seq({kEvalStream, setup_.run_seed, static_cast<std::uint64_t>(generation_),
                         job.record->uid, static_cast<std::uint64_t>(job.iteration)}));
@@ -228,9 +216,8 @@ void Trainer::evaluate(GenerationReport& report) {
                              archiving ? p.archivingProbability : 0.0, rng, results[j]);
         if (archiving) forget_unreachable(j);
       }
-    }
-  };
-  run_workers(setup_.threads, jobs.size(), worker);
+    };
+  });
   if (JobDistribution* d = setup_.distribution.get()) {
     // Every process learns every result, bit for bit, before anything depends on them.
     std::vector<std::string> shared(jobs.size());

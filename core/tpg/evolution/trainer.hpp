@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/tpg/evolution/archive.hpp"
+#include "core/util/thread_pool.hpp"
 #include "core/tpg/evolution/job_distribution.hpp"
 #include "core/tpg/evolution/learning_environment.hpp"
 #include "core/tpg/evolution/params.hpp"
@@ -111,6 +112,7 @@ class Trainer {
   nlohmann::json run_identity() const;
 
   TrainerSetup setup_;
+  std::unique_ptr<ThreadPool> pool_;  // setup_.threads threads for evaluation and validation
   Population population_;
   Archive archive_;
   int generation_ = 0;
