@@ -15,6 +15,7 @@
 #include "explain/program_formula.hpp"
 #include "explain/prune.hpp"
 #include "explain/stats.hpp"
+#include "explain/stats_file.hpp"
 #include "explain/trace.hpp"
 #include "explain/trace_json.hpp"
 #include "render/graph_dot.hpp"
@@ -62,44 +63,14 @@ render::GraphUsage usage_from_trace(const explain::EpisodeTrace& trace, const tp
   return usage;
 }
 
-// Win counts from a stats document (docs/trace-format.md, "Stats document"): its `edges[]`
-// objects {team, edge, wins, ...}; its `root` is returned through `root`.
+// Win counts from a stats document (read and checked by explain/stats_file); its root is
+// returned through `root`.
 render::GraphUsage usage_from_stats(const std::string& path, const tpg::Agent& agent,
                                     std::size_t& root) {
-  const nlohmann::json doc = load_json_file(path);
-  const auto field = [&](const nlohmann::json& object, const char* key, const std::string& where) {
-    const auto it = object.find(key);
-    if (it == object.end()) throw ConfigError(path + ": field '" + where + key + "': missing");
-    return *it;
-  };
-  if (field(doc, "format", "") != explain::kStatsFormatName)
-    throw ConfigError(path + ": field 'format': not a " + explain::kStatsFormatName + " document");
-  const nlohmann::json hash = field(doc, "agent_hash", "");
-  if (hash != tpg::agent_hash(agent))
-    throw ConfigError(path + ": the stats were collected with another agent (hash " + hash.dump() +
-                      ")");
-  const nlohmann::json root_field = field(doc, "root", "");
-  if (!root_field.is_number_unsigned()) throw ConfigError(path + ": field 'root': not an index");
-  root = root_field.get<std::size_t>();
-  const nlohmann::json edges = field(doc, "edges", "");
-  if (!edges.is_array()) throw ConfigError(path + ": field 'edges': not an array");
+  explain::StatsEdgeWins stats = explain::read_stats_edge_wins(path, agent);
+  root = stats.root;
   render::GraphUsage usage;
-  for (const auto& team : agent.teams) usage.edge_wins.emplace_back(team.edges.size(), 0);
-  for (std::size_t i = 0; i < edges.size(); ++i) {
-    const std::string where = "edges[" + std::to_string(i) + "].";
-    std::uint64_t values[3];
-    const char* keys[3] = {"team", "edge", "wins"};
-    for (int k = 0; k < 3; ++k) {
-      const nlohmann::json v = field(edges[i], keys[k], where);
-      if (!v.is_number_unsigned())
-        throw ConfigError(path + ": field '" + where + keys[k] + "': not a non-negative integer");
-      values[k] = v.get<std::uint64_t>();
-    }
-    if (values[0] >= agent.teams.size() || values[1] >= agent.teams[values[0]].edges.size())
-      throw ConfigError(path + ": field '" + where + "edge': team " + std::to_string(values[0]) +
-                        " edge " + std::to_string(values[1]) + " is not in the agent");
-    usage.edge_wins[values[0]][values[1]] = values[2];
-  }
+  usage.edge_wins = std::move(stats.wins);
   return usage;
 }
 

@@ -10,6 +10,7 @@ add_library(tpgx_explain STATIC
   trace_compare.cpp
   graph_structure.cpp
   stats.cpp
+  stats_file.cpp
   attribution.cpp
   answer.cpp
   why_document.cpp

@@ -117,6 +117,9 @@ BidInterval apply_interval(tpg::Opcode op, const BidInterval& a, const BidInterv
     if (op == Opcode::max && a.has_value()) return {a.lo, a.hi, a.may_nan};  // max(a, NaN) = a
     return nan_only();
   }
+  // One rule per opcode below (no default, so -Wswitch names a missing one); this count makes a
+  // new opcode fail to build here until its sound interval rule is written.
+  static_assert(tpg::kOpcodeCount == 11, "a new opcode needs its interval rule in this switch");
   const bool nan_in = a.may_nan || (arity == 2 && b.may_nan);
   switch (op) {
     case Opcode::add:

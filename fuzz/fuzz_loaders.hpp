@@ -26,6 +26,7 @@
 #include "core/util/run_statistics.hpp"
 #include "core/util/run_table.hpp"
 #if TPGX_FUZZ_HAVE_EXPLAIN
+#include "explain/stats_file.hpp"
 #include "explain/trace_json.hpp"
 #endif
 #if TPGX_FUZZ_HAVE_PPO
@@ -178,6 +179,21 @@ inline void run_trace_json(const std::string& text) {
     const explain::EpisodeTrace again =
         explain::trace_from_json(parse_json_text(written, "again.json"), "again.json");
     check(explain::trace_file_text(again) == written, "trace round trip");
+  } catch (const ConfigError&) {}
+}
+
+// Stats documents (docs/trace-format.md, "Stats document"), read back against the bundled
+// static50 agent as `dot --stats` does: accepted win counts are shaped like the agent's edges.
+inline void run_stats_json(const std::string& text) {
+  static const tpg::Agent agent =
+      tpg::load_agent(std::string(TPGX_FUZZ_SOURCE_DIR) + "/examples/agents/static50.json");
+  try {
+    const explain::StatsEdgeWins wins =
+        explain::stats_edge_wins_from_json(parse_json_text(text, "stats.json"), "stats.json", agent);
+    check(wins.root < agent.roots.size(), "stats root in range");
+    check(wins.wins.size() == agent.teams.size(), "stats shaped like the agent's teams");
+    for (std::size_t t = 0; t < wins.wins.size(); ++t)
+      check(wins.wins[t].size() == agent.teams[t].edges.size(), "stats shaped like the edges");
   } catch (const ConfigError&) {}
 }
 #endif

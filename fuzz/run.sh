@@ -19,6 +19,7 @@ seeds_for() {
     gegelati_dot) echo "$FIXTURES/gegelati_best.dot $FIXTURES/gegelati_init.dot $FIXTURES/gegelati_full.dot" ;;
     observation_csv) echo "$FIXTURES/observations.csv $FIXTURES/init_lost_destinations.csv" ;;
     trace_json) echo "" ;;
+    stats_json) echo "" ;;  # fuzz/corpus/stats_json/ (`stats` of the bundled static50 agent)
     run_table) echo "" ;;
     ppo_model) echo "examples/agents/ppo_static50.json" ;;
     ppo_config) echo "examples/ppo" ;;

@@ -4,6 +4,7 @@
 // (read in place), so the interpreter is a single switch over plain structs with no allocation
 // and no virtual call.
 #include <cstdint>
+#include <iterator>
 #include <vector>
 
 #include "core/tpg/agent.hpp"
@@ -53,6 +54,26 @@ constexpr int fusable_index(Opcode op) {
 #undef TPGX_FUSABLE_INDEX
   return -1;
 }
+
+// The two fusable lists agree with each other and with kFusableCount (a pair's handler index is
+// computed from TPGX_FUSABLE, its code is generated from TPGX_FUSABLE_WITH).
+constexpr bool fusable_lists_agree() {
+  constexpr Opcode listed[] = {
+#define TPGX_FUSABLE_LISTED(name) Opcode::name,
+      TPGX_FUSABLE(TPGX_FUSABLE_LISTED)
+#undef TPGX_FUSABLE_LISTED
+  };
+  constexpr Opcode paired[] = {
+#define TPGX_FUSABLE_PAIRED(first, second) Opcode::second,
+      TPGX_FUSABLE_WITH(TPGX_FUSABLE_PAIRED, minus)
+#undef TPGX_FUSABLE_PAIRED
+  };
+  if (std::size(listed) != kFusableCount || std::size(paired) != kFusableCount) return false;
+  for (unsigned i = 0; i < kFusableCount; ++i)
+    if (listed[i] != paired[i] || fusable_index(listed[i]) != static_cast<int>(i)) return false;
+  return true;
+}
+static_assert(fusable_lists_agree(), "TPGX_FUSABLE, TPGX_FUSABLE_WITH and kFusableCount differ");
 
 // Every handler index fits ExecLine::dispatch.
 static_assert(kPairDispatchBase + 2 * kFusableCount * kFusableCount <= 256);

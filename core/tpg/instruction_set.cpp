@@ -26,7 +26,7 @@ std::optional<Opcode> opcode_from_name(std::string_view name) {
 const std::vector<std::string>& study_instruction_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> v;
-    for (const Info& i : kInfo) v.emplace_back(i.name);
+    for (Opcode op : kStudyInstructions) v.emplace_back(opcode_name(op));
     return v;
   }();
   return names;

@@ -1,9 +1,13 @@
 #pragma once
-// The instruction set: one X-macro list is the single place to add an instruction. Each entry is
-// (name, arity, expression over doubles a and b). The order is the study's (GEGELATI .dot files
-// use these indices), so the default set is exactly the study's 11 instructions.
+// The instructions the engine knows: one X-macro list is the single place to add one. Each entry
+// is (name, arity, expression over doubles a and b). What an agent may use is its own list of
+// names (Agent::instruction_names, saved in its file); the study's set is the explicit list
+// kStudyInstructions below, apart from this one, so adding an opcode (anywhere in the list)
+// changes no saved agent, no content hash and no training run (tests/tpg/test_instruction_set.cpp
+// builds the engine with an extra opcode and compares).
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -22,7 +26,13 @@ namespace tpgx::tpg {
   X(cos, 1, std::cos(a))     \
   X(sin, 1, std::sin(a))     \
   X(tan, 1, std::tan(a))     \
-  X(relu, 1, (a > 0) ? a : 0.0)
+  X(relu, 1, (a > 0) ? a : 0.0)     \
+  TPGX_EXTRA_INSTRUCTIONS(X)
+
+// Empty: a build may append opcodes here (the extra-opcode test does) without editing this file.
+#ifndef TPGX_EXTRA_INSTRUCTIONS
+#define TPGX_EXTRA_INSTRUCTIONS(X)
+#endif
 
 // Opcodes of every instruction the engine knows (an agent's instruction set names a subset).
 enum class Opcode : std::uint8_t {
@@ -40,7 +50,14 @@ std::string_view opcode_name(Opcode op);
 int opcode_arity(Opcode op);
 std::optional<Opcode> opcode_from_name(std::string_view name);
 
-// The study's instruction set in the study's order (as names).
+// The study's 11 instructions in the study's order: the indices its GEGELATI .dot files use and
+// the set every training run starts from. Fixed for good: never derived from TPGX_INSTRUCTIONS.
+inline constexpr Opcode kStudyInstructions[] = {
+    Opcode::minus, Opcode::add, Opcode::mult, Opcode::div, Opcode::max, Opcode::exp,
+    Opcode::ln,    Opcode::cos, Opcode::sin,  Opcode::tan, Opcode::relu};
+static_assert(std::size(kStudyInstructions) == 11);
+
+// kStudyInstructions as names.
 const std::vector<std::string>& study_instruction_names();
 
 // Applies one instruction (used by tools and tests; the interpreter inlines its own switch).

@@ -17,6 +17,7 @@ tpgx_add_test(test_robustness
 target_include_directories(test_robustness PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(test_robustness PRIVATE
   TPGX_KILL_WRITER_PATH="$<TARGET_FILE:kill_writer>"
+  TPGX_FUZZ_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   $<$<TARGET_EXISTS:tpgx_explain>:TPGX_FUZZ_HAVE_EXPLAIN=1>
   $<$<TARGET_EXISTS:tpgx_ppo>:TPGX_FUZZ_HAVE_PPO=1>)
 add_dependencies(test_robustness kill_writer)

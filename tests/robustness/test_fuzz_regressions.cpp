@@ -28,6 +28,7 @@ const std::map<std::string, std::function<void(const std::string&)>>& targets() 
     {"run_table", fuzz::run_run_table},
 #if TPGX_FUZZ_HAVE_EXPLAIN
     {"trace_json", fuzz::run_trace_json},
+    {"stats_json", fuzz::run_stats_json},
 #endif
 #if TPGX_FUZZ_HAVE_PPO
     {"ppo_model", fuzz::run_ppo_model},
@@ -47,7 +48,7 @@ int replay(const fs::path& root) {
     const std::string target = target_dir.path().filename().string();
     const auto it = targets().find(target);
     if (it == targets().end()) {
-      if (target == "trace_json" || target.starts_with("ppo_"))
+      if (target == "trace_json" || target == "stats_json" || target.starts_with("ppo_"))
         continue;  // layer left out of this build
       ADD_FAILURE() << target_dir.path() << ": no fuzz target of that name";
       continue;
