@@ -6,6 +6,7 @@
 
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
+#include "cli/numeric_options.hpp"
 #include "cli/output_path.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/compiled_agent.hpp"
@@ -199,7 +200,8 @@ void register_agent_commands(CLI::App& app, Registry& registry) {
   act->add_option("--observations", o->observations, "CSV, one observation per line")
       ->required()
       ->check(CLI::ExistingFile);
-  auto* root = act->add_option("--root", o->root, "root index (default 0)");
+  auto* root = act->add_option("--root", o->root, "root index (default 0)")
+                   ->check(integer_in(0, 2147483647));
   act->add_flag("--all-roots", o->all_roots, "every root, in root order")->excludes(root);
 
   CLI::App* bench = app.get_subcommand("bench");

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/command.hpp"
+#include "cli/numeric_options.hpp"
 #include "core/forest/config.hpp"
 #include "core/forest/random_rollout.hpp"
 
@@ -55,7 +56,8 @@ void register_bench_commands(CLI::App& app, Registry& registry) {
   sim->add_option("--env", o->env, "Env config file (JSON, docs/env-config-format.md)")->required();
   sim->add_option("--seconds", o->seconds, "How long to run (default 2)")
       ->check(CLI::Range(0.001, 3600.0));
-  sim->add_option("--seed", o->seed, "First forest seed and action stream (default 0)");
+  sim->add_option("--seed", o->seed, "First forest seed and action stream (default 0)")
+      ->check(integer_in(0));
 }
 
 }  // namespace tpgx::cli

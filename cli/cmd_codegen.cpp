@@ -6,6 +6,7 @@
 
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
+#include "cli/numeric_options.hpp"
 #include "codegen/c_library.hpp"
 #include "codegen/cost.hpp"
 #include "codegen/prepare.hpp"
@@ -123,7 +124,8 @@ void register_codegen_commands(CLI::App& app, Registry& registry) {
       ->required()
       ->check(CLI::ExistingFile);
   c->add_option("-o,--output", a->output, "folder to write (replaced as a whole)")->required();
-  auto* root = c->add_option("--root", a->root, "root index to emit (default 0)");
+  auto* root = c->add_option("--root", a->root, "root index to emit (default 0)")
+                   ->check(integer_in(0, 2147483647));
   c->add_flag("--all-roots", a->all_roots,
               "every root, in root order (PREFIX_NUM_ROOTS, PREFIX_decide_root)")
       ->excludes(root);

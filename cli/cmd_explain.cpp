@@ -11,6 +11,7 @@
 
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
+#include "cli/numeric_options.hpp"
 #include "cli/output_path.hpp"
 #include "core/forest/config.hpp"
 #include "core/ppo/model.hpp"
@@ -28,10 +29,10 @@
 #include "explain/program_formula.hpp"
 #include "explain/robustness.hpp"
 #include "explain/stats.hpp"
-#include "explain/why_document.hpp"
 #include "explain/trace.hpp"
 #include "explain/trace_compare.hpp"
 #include "explain/trace_json.hpp"
+#include "explain/why_document.hpp"
 
 namespace tpgx::cli {
 namespace {
@@ -516,8 +517,9 @@ void register_explain_commands(CLI::App& app, Registry& registry) {
   trace->add_option("agent", trace_args->agent,
                     "Agent (.json, or a GEGELATI .dot file), or a PPO model (.json)");
   trace->add_option("--env", trace_args->env, "Environment config (JSON)");
-  trace->add_option("--seed", trace_args->seed, "Forest seed");
-  trace->add_option("--root", trace_args->root, "Root index (default 0)");
+  trace->add_option("--seed", trace_args->seed, "Forest seed")->check(integer_in(0));
+  trace->add_option("--root", trace_args->root, "Root index (default 0)")
+      ->check(integer_in(0, 2147483647));
   trace->add_option("-o,--output", trace_args->output, "Trace file to write");
   trace->add_option(
       "--verify", trace_args->verify,
@@ -530,7 +532,8 @@ void register_explain_commands(CLI::App& app, Registry& registry) {
       ->required();
   stats->add_option("--env", stats_args->env, "Environment config (JSON)")->required();
   stats->add_option("--seeds", stats_args->seeds, "Forest seeds A..B, inclusive (default 0..99)");
-  stats->add_option("--root", stats_args->root, "Root index (default 0)");
+  stats->add_option("--root", stats_args->root, "Root index (default 0)")
+      ->check(integer_in(0, 2147483647));
   stats->add_flag("--json", stats_args->json, "Print the JSON document instead of text");
   stats->add_flag("--no-importance", stats_args->no_importance,
                   "Leave out the global beam importance (Shapley values of every decision)");
@@ -550,9 +553,11 @@ void register_explain_commands(CLI::App& app, Registry& registry) {
                   "(one row per observation, no header); the first argument is then the AGENT");
   why->add_option("--row", why_args->row,
                   "With --observations: the row to explain (default: the most fragile)");
-  why->add_option("--root", why_args->root, "With --observations: the root index (default 0)");
+  why->add_option("--root", why_args->root, "With --observations: the root index (default 0)")
+      ->check(integer_in(0, 2147483647));
   why->add_option("--agent", why_args->agent_option, "The trace's agent (same as the positional)");
-  why->add_option("--step", why_args->step, "Step index (default: the most fragile step)");
+  why->add_option("--step", why_args->step, "Step index (default: the most fragile step)")
+      ->check(integer_in(0, 2147483647));
   why->add_option("--fragile", why_args->fragile, "How many fragile steps to list (default 10)");
   why->add_flag("--fidelity", why_args->fidelity, "Also run the fidelity check over the episode");
   why->add_flag("--json", why_args->json, "Print the JSON document instead of text");

@@ -3,6 +3,7 @@
 
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
+#include "cli/numeric_options.hpp"
 #include "cli/output_path.hpp"
 #include "core/forest/config.hpp"
 #include "core/tpg/agent_file.hpp"
@@ -68,7 +69,8 @@ void register_prune_commands(CLI::App& app, Registry& registry) {
                 "episodes whose never-winning edges are removed (default 0..99)");
   c->add_option("--verify-seeds", o->verify,
                 "separate episodes replayed side by side (default 100..199)");
-  c->add_option("--root", o->root, "root index (tier verified; default 0)");
+  c->add_option("--root", o->root, "root index (tier verified; default 0)")
+      ->check(integer_in(0, 2147483647));
   c->add_flag("--force", o->force,
               "write the pruned agent even if verification found a divergence");
   c->add_flag("--json", o->json, "the prune report as JSON");

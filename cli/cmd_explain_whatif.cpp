@@ -9,6 +9,7 @@
 
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
+#include "cli/numeric_options.hpp"
 #include "core/forest/actions.hpp"
 #include "core/util/atomic_file.hpp"
 #include "core/util/json_config.hpp"
@@ -188,9 +189,12 @@ void register_whatif_commands(CLI::App& app, Registry& registry) {
   whatif->add_option("trace", w->trace, "Trace file (from `trace`)")->required();
   whatif->add_option("agent", w->agent, "The trace's agent")->required();
   whatif->add_option("--steps", w->steps, "Steps A..B to substitute (default: all)");
-  whatif->add_option("--hold", w->hold, "Hold each alternative for H steps (default 1)");
-  whatif->add_option("--top", w->top, "How many critical steps to list (default 10)");
-  whatif->add_option("--threads", w->threads, "Threads (default: all cores; same results)");
+  whatif->add_option("--hold", w->hold, "Hold each alternative for H steps (default 1)")
+      ->check(integer_in(1, 2147483647));
+  whatif->add_option("--top", w->top, "How many critical steps to list (default 10)")
+      ->check(integer_in(1, 2147483647));
+  whatif->add_option("--threads", w->threads, "Threads (default: all cores; same results)")
+      ->check(thread_count());
   whatif->add_flag("--plain", w->plain,
                    "No shortcut: every alternative played in full with the agent as given");
   whatif->add_flag("--quiet", w->quiet, "No progress on stderr");

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/command.hpp"
+#include "cli/numeric_options.hpp"
 #include "core/forest/config.hpp"
 #include "core/forest/forest.hpp"
 
@@ -65,7 +66,7 @@ void register_forest_commands(CLI::App& app, Registry& registry) {
   CLI::App* cmd = registry.add(app, "forest", "Print the forest an env config generates for a seed",
                                [o] { return run_forest(*o); });
   cmd->add_option("--env", o->env, "Env config file (JSON, docs/env-config-format.md)")->required();
-  cmd->add_option("--seed", o->seed, "Forest seed")->required();
+  cmd->add_option("--seed", o->seed, "Forest seed")->check(integer_in(0))->required();
   cmd->add_flag("--json", o->json, "Print JSON {version, seed, env, trees} instead of a table");
 }
 

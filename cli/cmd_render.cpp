@@ -9,6 +9,7 @@
 
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
+#include "cli/numeric_options.hpp"
 #include "cli/output_path.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/util/json_config.hpp"
@@ -222,7 +223,9 @@ void register_render_commands(CLI::App& app, Registry& registry) {
       dot->add_option("--trace", d->trace,
                       "trace: its episode's edge wins, or with --step one decision's path")
           ->check(CLI::ExistingFile);
-  dot->add_option("--step", d->step, "decision whose path to highlight")->needs(trace);
+  dot->add_option("--step", d->step, "decision whose path to highlight")
+      ->check(integer_in(0, 2147483647))
+      ->needs(trace);
   dot->add_option("--stats", d->stats, "stats document: edge width and colour by win count")
       ->check(CLI::ExistingFile);
 

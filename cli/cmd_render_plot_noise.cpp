@@ -13,6 +13,7 @@
 
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
+#include "cli/numeric_options.hpp"
 #include "cli/ppo_commands.hpp"
 #include "core/forest/config.hpp"
 #include "core/forest/lidar_noise.hpp"
@@ -162,7 +163,8 @@ void register_plot_noise_command(CLI::App& app, Registry& registry) {
       ->delimiter(',');
   noise->add_option("--seeds", o->seeds, "forest seeds A..B (default 0..99)");
   noise->add_option("--noise-seed", o->noise_seed, "seed of the noise streams (default 0)");
-  noise->add_option("--threads", o->threads, "threads (default: all cores; same figures)");
+  noise->add_option("--threads", o->threads, "threads (default: all cores; same figures)")
+      ->check(thread_count());
   noise->add_option("--title", o->title, "chart title");
   noise->add_option("--json", o->json_output, "also write the figures as JSON to FILE");
   noise->add_option("-o,--output", o->output, "SVG file to write")->required();

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/numeric_options.hpp"
 #include "core/util/json_config.hpp"
 #include "core/util/run_statistics.hpp"
 #include "core/util/run_table.hpp"
@@ -125,7 +126,8 @@ void register_seed_stats_commands(CLI::App& app, Registry& registry) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--reps", o->reps, "bootstrap resamples (default 50000, as rliable)");
   cmd->add_option("--confidence", o->confidence, "interval coverage (default 0.95)");
-  cmd->add_option("--seed", o->seed, "seed of the resampling stream (default 0)");
+  cmd->add_option("--seed", o->seed, "seed of the resampling stream (default 0)")
+      ->check(integer_in(0));
   cmd->add_flag("--json", o->json, "the statistics as JSON on stdout");
 }
 

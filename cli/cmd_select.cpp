@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli/command.hpp"
+#include "cli/numeric_options.hpp"
 #include "cli/output_path.hpp"
 #include "core/forest/config.hpp"
 #include "core/tpg/agent_file.hpp"
@@ -120,8 +121,10 @@ void register_select_commands(CLI::App& app, Registry& registry) {
                   "selection forest seeds A..B (default 1000..1499; keep them apart from the "
                   "evaluation forests 0..99)");
   sel->add_option("-o,--output", o->output, "agent file to write")->required();
-  sel->add_option("--threads", o->threads, "worker threads (default: all cores)");
-  sel->add_option("--top", o->top, "how many of the best roots to list (default 10)");
+  sel->add_option("--threads", o->threads, "worker threads (default: all cores)")
+      ->check(thread_count());
+  sel->add_option("--top", o->top, "how many of the best roots to list (default 10)")
+      ->check(integer_in(1, 2147483647));
   sel->add_flag("--json", o->json, "the ranking as JSON on stdout");
 }
 

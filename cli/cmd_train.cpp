@@ -16,6 +16,7 @@
 
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
+#include "cli/numeric_options.hpp"
 #include "cli/output_path.hpp"
 #include "cli/ppo_commands.hpp"
 #include "cli/process_context.hpp"
@@ -292,17 +293,21 @@ void register_train_commands(CLI::App& app, Registry& registry) {
       ->add_option("--config", t->ppo_config,
                    "PPO config JSON (--algo ppo; default: SB3's defaults)")
       ->check(CLI::ExistingFile);
-  train->add_option("--steps", t->steps, "environment steps to train (--algo ppo)");
+  train->add_option("--steps", t->steps, "environment steps to train (--algo ppo)")
+      ->check(integer_in(1));
   train->add_option("--env", t->env, "environment config JSON")
       ->required()
       ->check(CLI::ExistingFile);
   train->add_option("--params", t->params, "GEGELATI params.json (--algo tpg)")
       ->check(CLI::ExistingFile);
-  train->add_option("--seed", t->seed, "run seed")->required();
+  train->add_option("--seed", t->seed, "run seed")->check(integer_in(0))->required();
   train->add_option("-o,--output", t->output, "agent file to write")->required();
-  train->add_option("--generations", t->generations, "override nbGenerations");
-  train->add_option("--threads", t->threads,
-                    "worker threads (default: params nbThreads, else all cores)");
+  train->add_option("--generations", t->generations, "override nbGenerations")
+      ->check(integer_in(1, 2147483647));
+  train
+      ->add_option("--threads", t->threads,
+                   "worker threads (default: params nbThreads, else all cores)")
+      ->check(thread_count());
   train->add_option("--checkpoint", t->checkpoint_dir, "folder for the per-generation checkpoint");
   train->add_flag("--resume", t->resume, "continue from the checkpoint in --checkpoint");
   train
@@ -328,8 +333,8 @@ void register_train_commands(CLI::App& app, Registry& registry) {
       ->required()
       ->check(CLI::ExistingFile);
   eval->add_option("--seeds", e->seeds, "forest seeds A..B (default 0..99)");
-  eval->add_option("--root", e->root, "root index (default 0)");
-  eval->add_option("--threads", e->threads, "threads (default: all cores)");
+  eval->add_option("--root", e->root, "root index (default 0)")->check(integer_in(0, 2147483647));
+  eval->add_option("--threads", e->threads, "threads (default: all cores)")->check(thread_count());
   eval->add_option("--episodes-csv", e->episodes_csv, "write one line per episode");
   eval->add_flag("--json", e->json, "JSON output");
   eval->add_option("--lidar-noise", e->noise.sigma,

@@ -7,6 +7,7 @@
 
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
+#include "cli/numeric_options.hpp"
 #include "cli/output_path.hpp"
 #include "core/forest/config.hpp"
 #include "core/ppo/model.hpp"
@@ -96,8 +97,9 @@ void register_report_commands(CLI::App& app, Registry& registry) {
                    "OBS.csv: a report of the agent's decisions on recorded observations of any "
                    "environment (one row per step), without --env")
       ->check(CLI::ExistingFile);
-  report->add_option("--seed", a->options.seed, "Forest seed (default 0)");
-  report->add_option("--root", a->options.root, "Root index (default 0)");
+  report->add_option("--seed", a->options.seed, "Forest seed (default 0)")->check(integer_in(0));
+  report->add_option("--root", a->options.root, "Root index (default 0)")
+      ->check(integer_in(0, 2147483647));
   report->add_option("-o,--output", a->output, "Report directory to write (replaced atomically)")
       ->required();
   report->add_flag("--force", a->options.replace_foreign,
@@ -120,8 +122,10 @@ void register_report_commands(CLI::App& app, Registry& registry) {
   report->add_flag(
       "--no-robustness", [a](std::int64_t) { a->options.robustness = false; },
       "Leave out the certified radius of every step");
-  report->add_option("--threads", a->threads,
-                     "Threads for the rollouts (default: all cores; same report)");
+  report
+      ->add_option("--threads", a->threads,
+                   "Threads for the rollouts (default: all cores; same report)")
+      ->check(thread_count());
 }
 
 const CommandRegistrar kReg(70, register_report_commands);

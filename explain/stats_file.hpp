@@ -15,7 +15,7 @@
 namespace tpgx::explain {
 
 struct StatsEdgeWins {
-  std::size_t root = 0;                         // the root the statistics are about
+  std::size_t root = 0;                          // the root the statistics are about
   std::vector<std::vector<std::uint64_t>> wins;  // [team][edge] of the agent
 };
 

@@ -188,8 +188,8 @@ inline void run_stats_json(const std::string& text) {
   static const tpg::Agent agent =
       tpg::load_agent(std::string(TPGX_FUZZ_SOURCE_DIR) + "/examples/agents/static50.json");
   try {
-    const explain::StatsEdgeWins wins =
-        explain::stats_edge_wins_from_json(parse_json_text(text, "stats.json"), "stats.json", agent);
+    const explain::StatsEdgeWins wins = explain::stats_edge_wins_from_json(
+        parse_json_text(text, "stats.json"), "stats.json", agent);
     check(wins.root < agent.roots.size(), "stats root in range");
     check(wins.wins.size() == agent.teams.size(), "stats shaped like the agent's teams");
     for (std::size_t t = 0; t < wins.wins.size(); ++t)

@@ -132,7 +132,7 @@ struct PpoTrainer::Impl {
     double loss = 0;
   } vf;
   PairBarrier barrier;
-  double squared_norms[2][2] = {};  // [minibatch parity][policy, value]
+  double squared_norms[2][2] = {};   // [minibatch parity][policy, value]
   std::unique_ptr<ThreadPool> pair;  // with 2 threads: the two halves of each step at once
 
   explicit Impl(const TrainerSetup& s)

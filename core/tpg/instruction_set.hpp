@@ -15,18 +15,18 @@
 
 namespace tpgx::tpg {
 
-#define TPGX_INSTRUCTIONS(X) \
-  X(minus, 2, a - b)         \
-  X(add, 2, a + b)           \
-  X(mult, 2, a* b)           \
-  X(div, 2, a / b)           \
-  X(max, 2, (a < b) ? b : a) \
-  X(exp, 1, std::exp(a))     \
-  X(ln, 1, std::log(a))      \
-  X(cos, 1, std::cos(a))     \
-  X(sin, 1, std::sin(a))     \
-  X(tan, 1, std::tan(a))     \
-  X(relu, 1, (a > 0) ? a : 0.0)     \
+#define TPGX_INSTRUCTIONS(X)    \
+  X(minus, 2, a - b)            \
+  X(add, 2, a + b)              \
+  X(mult, 2, a* b)              \
+  X(div, 2, a / b)              \
+  X(max, 2, (a < b) ? b : a)    \
+  X(exp, 1, std::exp(a))        \
+  X(ln, 1, std::log(a))         \
+  X(cos, 1, std::cos(a))        \
+  X(sin, 1, std::sin(a))        \
+  X(tan, 1, std::tan(a))        \
+  X(relu, 1, (a > 0) ? a : 0.0) \
   TPGX_EXTRA_INSTRUCTIONS(X)
 
 // Empty: a build may append opcodes here (the extra-opcode test does) without editing this file.

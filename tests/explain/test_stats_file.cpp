@@ -22,7 +22,8 @@ struct Written {
 };
 
 Written written() {
-  Written w{tpg::load_agent(std::string(TPGX_SOURCE_DIR) + "/examples/agents/static50.json"), {}, {}};
+  Written w{
+      tpg::load_agent(std::string(TPGX_SOURCE_DIR) + "/examples/agents/static50.json"), {}, {}};
   w.stats = collect_stats(w.agent, study_forest(), SeedRange{0, 9}, 0);
   w.doc = nlohmann::json::parse(stats_to_json(w.agent, w.stats).dump());
   return w;
@@ -64,23 +65,26 @@ TEST(StatsFile, EveryDisagreementNamesTheField) {
             "s.json: field 'format': not a tpg-explain-stats document");
   EXPECT_EQ(changed([](auto& d) { d["version"] = 2; }),
             "s.json: field 'version': must be in [1, 1], found 2");
-  EXPECT_EQ(changed([](auto& d) { d.erase("agent_hash"); }),
-            "s.json: field 'agent_hash': missing");
+  EXPECT_EQ(changed([](auto& d) { d.erase("agent_hash"); }), "s.json: field 'agent_hash': missing");
   EXPECT_NE(changed([](auto& d) { d["agent_hash"] = "00"; }).find("another agent (hash 00)"),
             std::string::npos);
   EXPECT_EQ(changed([&](auto& d) { d["root"] = w.agent.roots.size(); }),
             "s.json: field 'root': must be in [0, " + std::to_string(w.agent.roots.size() - 1) +
                 "], found " + std::to_string(w.agent.roots.size()));
-  EXPECT_EQ(changed([](auto& d) { d["edges"][0]["team"] = -1; }).substr(0, 33),
-            "s.json: field 'edges[0].team': m");
-  EXPECT_EQ(changed([&](auto& d) { d["edges"][0]["team"] = w.agent.teams.size(); }).substr(0, 33),
-            "s.json: field 'edges[0].team': m");
-  EXPECT_EQ(changed([](auto& d) { d["edges"][0]["edge"] = 1000; }).substr(0, 33),
-            "s.json: field 'edges[0].edge': m");
+  const std::string last_team = std::to_string(w.agent.teams.size() - 1);
+  EXPECT_EQ(changed([](auto& d) { d["edges"][0]["team"] = -1; }),
+            "s.json: field 'edges[0].team': must be in [0, " + last_team + "], found -1");
+  EXPECT_EQ(changed([&](auto& d) { d["edges"][0]["team"] = w.agent.teams.size(); }),
+            "s.json: field 'edges[0].team': must be in [0, " + last_team + "], found " +
+                std::to_string(w.agent.teams.size()));
+  EXPECT_TRUE(changed([](auto& d) {
+                d["edges"][0]["edge"] = 1000;
+              }).starts_with("s.json: field 'edges[0].edge': must be in [0, "));
   EXPECT_EQ(changed([](auto& d) { d["edges"][0]["wins"] = -3; }),
             "s.json: field 'edges[0].wins': expected a non-negative integer");
   EXPECT_EQ(changed([](auto& d) { d["edges"] = 5; }), "s.json: field 'edges': expected an array");
-  EXPECT_EQ(error_of(nlohmann::json::array(), w.agent), "s.json: field '(document)': expected an object");
+  EXPECT_EQ(error_of(nlohmann::json::array(), w.agent),
+            "s.json: field '(document)': expected an object");
 }
 
 }  // namespace

@@ -70,3 +70,48 @@ TEST(BadCommandLines, ZeroGenerationsIsBadInput) {
 
 }  // namespace
 }  // namespace tpgx
+
+namespace tpgx {
+namespace {
+
+// Numbers on the command line that do not fit (a sign on a count, 2^64, an exponent, thread
+// counts no machine has) are refused as bad input naming the option, never reinterpreted
+// (CLI11 alone reads "-1" into an unsigned seed as 2^64 - 1 and saturates 2^64).
+TEST(BadOutputs, NumericOptionsThatDoNotFitAreRefused) {
+  const testing::ScratchDir dir("bad_numbers");
+  const std::string agent = testing::shell_word(kSource + "/examples/agents/static50.json");
+  const std::string env = testing::shell_word(kSource + "/examples/envs/static50.json");
+  const std::string params = testing::shell_word(kSource + "/examples/params/study_best.json");
+  const std::string out = testing::shell_word((dir / "out.json").string());
+  const struct {
+    std::string args;
+    const char* option;
+  } cases[] = {
+      {"eval " + agent + " --env " + env + " --seeds 0..1 --threads -3", "--threads"},
+      {"eval " + agent + " --env " + env + " --seeds 0..1 --threads 100000", "--threads"},
+      {"eval " + agent + " --env " + env + " --seeds 0..1 --root -1", "--root"},
+      {"train --env " + env + " --params " + params + " --seed 1 --generations -5 -o " + out,
+       "--generations"},
+      {"train --env " + env + " --params " + params + " --seed 1 --generations 0 -o " + out,
+       "--generations"},
+      {"train --env " + env + " --params " + params + " --seed -1 -o " + out, "--seed"},
+      {"train --algo ppo --env " + env + " --steps -100 --seed 1 -o " + out, "--steps"},
+      {"trace " + agent + " --env " + env + " --seed 18446744073709551616 -o " + out, "--seed"},
+      {"forest --env " + env + " --seed 1e3", "--seed"},
+      {"stats " + agent + " --env " + env + " --seeds 0..0 --root 2147483648", "--root"},
+  };
+  for (const auto& c : cases) {
+    const testing::CliResult r = testing::run_cli(dir.path(), c.args);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(std::string(c.option) + ": expected an integer in ["), std::string::npos)
+        << c.args << "\n" << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.json")) << c.args;
+  }
+  // The largest seed is a seed like any other.
+  const testing::CliResult ok = testing::run_cli(dir.path(), "forest --env " + env +
+                                                                 " --seed 18446744073709551615");
+  EXPECT_EQ(ok.code, 0) << ok.err;
+}
+
+}  // namespace
+}  // namespace tpgx

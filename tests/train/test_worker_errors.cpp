@@ -28,7 +28,8 @@ forest::ForestConfig static50() {
 tpg::TrainerSetup failing_setup(int threads, bool bad_input) {
   const forest::ForestConfig env = static50();
   tpg::TrainerSetup s;
-  s.params = tpg::load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
+  s.params =
+      tpg::load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
   s.params.tpg.nbRoots = 10;
   s.params.maxNbActionsPerEval = 20;
   auto made = std::make_shared<std::atomic<int>>(0);
@@ -72,7 +73,8 @@ TEST(WorkerErrors, EvaluateReturnsTheLowestFailingEpisodesError) {
   const forest::ForestConfig env = static50();
   // Policies that fail on the episode of a given start: the first decision of seeds 3 and 7.
   auto failing_policy = [] {
-    return train::Policy([](const double*) -> int { throw ConfigError("policy.json: field 'x': no"); });
+    return train::Policy(
+        [](const double*) -> int { throw ConfigError("policy.json: field 'x': no"); });
   };
   for (int threads : {1, 2, 3}) {
     const cli::Failure f =
@@ -94,7 +96,11 @@ TEST(WorkerErrors, EvaluateReturnsTheLowestFailingEpisodesError) {
 TEST(WorkerErrors, ANonStandardExceptionIsAnInternalError) {
   ThreadPool pool(2);
   const cli::Failure f = failure_of([&] {
-    pool.parallel_for(4, [](int) { return [](std::size_t i) { if (i == 2) throw 42; }; });
+    pool.parallel_for(4, [](int) {
+      return [](std::size_t i) {
+        if (i == 2) throw 42;
+      };
+    });
   });
   EXPECT_EQ(f.status, cli::kInternal);
   EXPECT_EQ(f.message, "an exception of unknown type");

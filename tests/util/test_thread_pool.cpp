@@ -84,9 +84,9 @@ TEST(ThreadPool, AWorkersErrorIsTheOneASingleThreadGives) {
       pool.parallel_for(1000, [&](int) {
         return [&](std::size_t i) {
           std::size_t seen = highest_started.load();
-          while (i > seen && !highest_started.compare_exchange_weak(seen, i)) {
-          }
-          if (i == 37 || i == 500) throw ConfigError("forest.json: field 'job': job " + std::to_string(i));
+          while (i > seen && !highest_started.compare_exchange_weak(seen, i)) {}
+          if (i == 37 || i == 500)
+            throw ConfigError("forest.json: field 'job': job " + std::to_string(i));
         };
       });
       ADD_FAILURE() << "no exception at " << threads << " threads";

@@ -18,11 +18,11 @@
 #include <nlohmann/json.hpp>
 
 #include "core/tpg/evolution/archive.hpp"
-#include "core/util/thread_pool.hpp"
 #include "core/tpg/evolution/job_distribution.hpp"
 #include "core/tpg/evolution/learning_environment.hpp"
 #include "core/tpg/evolution/params.hpp"
 #include "core/tpg/evolution/population.hpp"
+#include "core/util/thread_pool.hpp"
 
 namespace tpgx::tpg {
 

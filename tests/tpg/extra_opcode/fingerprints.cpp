@@ -25,7 +25,8 @@ std::string engine_fingerprints(const std::string& source_dir) {
     std::vector<double> obs(static_cast<std::size_t>(agent.observation_size));
     for (int k = 0; k < 300; ++k) {
       for (double& v : obs) v = rng.uniform01() * 3.0;
-      actions += std::to_string(decide(compiled, state, agent.roots[0], obs.data()).action_id) + ",";
+      actions +=
+          std::to_string(decide(compiled, state, agent.roots[0], obs.data()).action_id) + ",";
     }
     out << name << " hash " << agent_hash(agent) << " file " << sha256_hex(agent_file_text(agent))
         << " decisions " << sha256_hex(actions) << "\n";
@@ -34,7 +35,8 @@ std::string engine_fingerprints(const std::string& source_dir) {
     TrainParams params = load_train_params(source_dir + "/examples/params/" + params_file);
     params.tpg.nbRoots = 30;
     std::vector<std::string> labels;
-    for (int a = 0; a < 40; ++a) labels.push_back(std::to_string(a));  // (no "a" + to_string: GCC 12 -Wrestrict)
+    for (int a = 0; a < 40; ++a)
+      labels.push_back(std::to_string(a));  // (no "a" + to_string: GCC 12 -Wrestrict)
     for (std::uint64_t seed : {1u, 2u, 3u}) {
       Rng rng(seed);
       Population pop = initial_population(params, labels, 72, rng);
