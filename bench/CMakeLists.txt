@@ -8,7 +8,7 @@ target_compile_definitions(bench_forest PRIVATE TPGX_SOURCE_DIR="${CMAKE_SOURCE_
 # The HTML report (webview/): writing a 1200-step episode's report (target: <= 3 s, <= 10 MB).
 if(TARGET tpgx_webview)
   add_executable(bench_webview bench_webview.cpp)
-  target_link_libraries(bench_webview PRIVATE tpgx_webview benchmark::benchmark)
+  target_link_libraries(bench_webview PRIVATE tpgx_webview tpgx_testkit benchmark::benchmark)
   target_compile_definitions(bench_webview PRIVATE TPGX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 
@@ -20,7 +20,7 @@ target_compile_definitions(bench_tpg PRIVATE TPGX_SOURCE_DIR="${CMAKE_SOURCE_DIR
 # The explain layer (explain/): traced vs untraced episode, trace file, verify, why, stats.
 if(TARGET tpgx_explain)
   add_executable(bench_explain bench_explain.cpp)
-  target_link_libraries(bench_explain PRIVATE tpgx_explain benchmark::benchmark)
+  target_link_libraries(bench_explain PRIVATE tpgx_explain tpgx_testkit benchmark::benchmark)
   target_compile_definitions(bench_explain PRIVATE
     TPGX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     TPGX_DEFAULT_FIXTURES="${TPGX_SHARED_DIR}/fixtures/gegelati")
@@ -34,7 +34,7 @@ endif()
 # agents and of a synthetic 400-team graph.
 if(TARGET tpgx_render)
   add_executable(bench_render bench_render.cpp)
-  target_link_libraries(bench_render PRIVATE tpgx_render benchmark::benchmark)
+  target_link_libraries(bench_render PRIVATE tpgx_render tpgx_testkit benchmark::benchmark)
   target_compile_definitions(bench_render PRIVATE
     TPGX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     TPGX_DEFAULT_FIXTURES="${TPGX_SHARED_DIR}/fixtures/gegelati")

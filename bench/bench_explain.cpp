@@ -21,16 +21,17 @@
 #include "explain/attribution.hpp"
 #include "explain/episode.hpp"
 #include "explain/stats.hpp"
-#include "explain/synthetic_agent.hpp"
 #include "explain/trace.hpp"
 #include "explain/trace_compare.hpp"
 #include "explain/trace_json.hpp"
+#include "testkit/synthetic_agent.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace tpgx;
 using namespace tpgx::explain;
+using tpgx::testkit::make_cautious_agent;
 
 forest::ForestConfig study_forest() {
   return forest::load_forest_config(fs::path(TPGX_SOURCE_DIR) / "examples" / "envs" /

@@ -10,7 +10,7 @@
 #include "render/graph_dot.hpp"
 #include "render/png_writer.hpp"
 #include "render/trajectory_image.hpp"
-#include "tests/render/render_testing.hpp"
+#include "testkit/render_agents.hpp"
 
 namespace {
 
@@ -114,7 +114,7 @@ BENCHMARK_CAPTURE(BM_GraphSvgFixture, best, "gegelati_best.dot")->Unit(benchmark
 
 void BM_GraphSynthetic(benchmark::State& state) {
   const tpg::Agent agent =
-      render::testing::synthetic_agent(static_cast<std::uint32_t>(state.range(0)), 3);
+      testkit::synthetic_agent(static_cast<std::uint32_t>(state.range(0)), 3);
   const GraphFormat format = state.range(1) ? GraphFormat::kPng : GraphFormat::kSvg;
   for (auto _ : state) benchmark::DoNotOptimize(render_graph(agent, {}, format).size());
 }

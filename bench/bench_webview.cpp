@@ -15,7 +15,7 @@
 #include "core/forest/config.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/compiled_agent.hpp"
-#include "explain/synthetic_agent.hpp"
+#include "testkit/synthetic_agent.hpp"
 #include "explain/trace.hpp"
 #include "webview/report.hpp"
 
@@ -71,7 +71,7 @@ void register_bundled(const std::string& name) {
 }
 
 void register_cautious() {
-  const tpg::Agent agent = explain::make_cautious_agent();
+  const tpg::Agent agent = testkit::make_cautious_agent();
   const forest::ForestConfig config =
       forest::load_forest_config(fs::path(TPGX_SOURCE_DIR) / "examples/envs/static50.json");
   const std::uint64_t seed = longest_seed(agent, config);

@@ -15,7 +15,6 @@ add_library(tpgx_explain STATIC
   answer.cpp
   why_document.cpp
   importance.cpp
-  synthetic_agent.cpp
   ppo_attribution.cpp
   ppo_trace.cpp)
 target_include_directories(tpgx_explain PUBLIC ${CMAKE_SOURCE_DIR})

@@ -3,7 +3,7 @@
 function(tpgx_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} tpgx_testkit GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     TPGX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     TPGX_DEFAULT_FIXTURES="${TPGX_SHARED_DIR}/fixtures/gegelati"

@@ -16,7 +16,7 @@
 #include "core/tpg/interpreter.hpp"
 #include "core/util/json_config.hpp"
 #include "core/util/rng.hpp"
-#include "explain/synthetic_agent.hpp"
+#include "testkit/synthetic_agent.hpp"
 #include "tests/codegen/codegen_testing.hpp"
 
 namespace tpgx::codegen {
@@ -75,9 +75,9 @@ TEST(CLiteral, ReadsBackBitForBit) {
 TEST(CProgram, KnownBidsAreTheEnginesBids) {
   std::size_t constant = 0;
   for (std::uint64_t seed = 0; seed < 40; ++seed) {
-    explain::RandomAgentOptions o;
+    testkit::RandomAgentOptions o;
     o.max_lines = 12;
-    const tpg::Agent agent = explain::make_random_agent(seed, o);
+    const tpg::Agent agent = testkit::make_random_agent(seed, o);
     const tpg::CompiledAgent compiled = tpg::compile_agent(agent);
     std::vector<double> memory = tpg::make_memory(compiled);
     Rng rng(seed);
@@ -115,7 +115,7 @@ CodegenOptions all_roots_options(const tpg::Agent& agent, const std::string& pre
 }
 
 TEST(Codegen, TheSameAgentGivesTheSameBytes) {
-  const tpg::Agent agent = explain::make_random_agent(3);
+  const tpg::Agent agent = testkit::make_random_agent(3);
   const GeneratedLibrary a = generate_c_library(agent, all_roots_options(agent, "drone"));
   const tpg::Agent reloaded = tpg::agent_from_json(tpg::agent_to_json(agent), "memory");
   const GeneratedLibrary b = generate_c_library(reloaded, all_roots_options(reloaded, "drone"));
@@ -132,7 +132,7 @@ TEST(Codegen, TheSameAgentGivesTheSameBytes) {
 }
 
 TEST(Codegen, RejectsPrefixesThatAreNotCIdentifiers) {
-  const tpg::Agent agent = explain::make_random_agent(3);
+  const tpg::Agent agent = testkit::make_random_agent(3);
   for (const char* bad : {"", "9lives", "has space", "a-b", "__x", "_Upper", "x/y"})
     EXPECT_THROW(generate_c_library(agent, all_roots_options(agent, bad)), ConfigError) << bad;
   CodegenOptions o = all_roots_options(agent, "ok");
@@ -179,11 +179,11 @@ TEST(Codegen, RandomAgentsDecideAsTheEngineWithGccAndClang) {
   std::vector<WorstCase> worst;
   std::size_t rows = 0, constant_programs = 0, memoized = 0;
   for (std::uint64_t seed = 0; seed < kAgents; ++seed) {
-    explain::RandomAgentOptions o;
+    testkit::RandomAgentOptions o;
     o.teams = 3 + static_cast<int>(seed % 7);
     o.max_lines = 3 + static_cast<int>(seed % 10);
     o.shared_program = 0.4;
-    agents.push_back(explain::make_random_agent(500 + seed, o));
+    agents.push_back(testkit::make_random_agent(500 + seed, o));
     libs.push_back(
         generate_c_library(agents.back(), all_roots_options(agents.back(), tagged_prefix(seed))));
     constant_programs += libs.back().shape.constant_programs;
@@ -308,7 +308,7 @@ TEST(CodegenFixtures, BestGraphFiguresAreTheHandCount) {
 
 TEST(CodegenCortexM4, CompilesStrictlyAndIsSized) {
   if (!*TPGX_TEST_ARM_GCC) GTEST_SKIP() << "arm-none-eabi-gcc not found";
-  const tpg::Agent agent = explain::make_random_agent(8);
+  const tpg::Agent agent = testkit::make_random_agent(8);
   for (Precision precision : {Precision::kDouble, Precision::kFloat}) {
     CodegenOptions o = all_roots_options(agent, "m4");
     o.precision = precision;
@@ -325,7 +325,7 @@ TEST(CodegenCortexM4, CompilesStrictlyAndIsSized) {
 
 TEST(CodegenFloat, CompilesStrictlyWithGccAndClang) {
   TPGX_REQUIRE_HOST_COMPILERS();
-  const tpg::Agent agent = explain::make_random_agent(9);
+  const tpg::Agent agent = testkit::make_random_agent(9);
   CodegenOptions o = all_roots_options(agent, "single");
   o.precision = Precision::kFloat;
   const GeneratedLibrary lib = generate_c_library(agent, o);
@@ -339,7 +339,7 @@ TEST(CodegenFloat, CompilesStrictlyWithGccAndClang) {
 
 // --prune exact keeps the roots, in order, and shrinks what they reach.
 TEST(CodegenPrepare, PruningKeepsTheChosenRootsInOrder) {
-  const tpg::Agent agent = explain::make_random_agent(21);
+  const tpg::Agent agent = testkit::make_random_agent(21);
   std::vector<std::uint32_t> roots;
   for (std::uint32_t r = agent.roots.size(); r-- > 0;) roots.push_back(r);
   const PreparedAgent plain = prepare_agent(agent, roots, false);

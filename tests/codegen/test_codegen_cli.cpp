@@ -10,7 +10,7 @@
 #include "core/tpg/agent_file.hpp"
 #include "core/util/atomic_file.hpp"
 #include "core/util/rng.hpp"
-#include "explain/synthetic_agent.hpp"
+#include "testkit/synthetic_agent.hpp"
 #include "tests/codegen/codegen_testing.hpp"
 
 namespace tpgx::codegen {
@@ -32,10 +32,10 @@ class CodegenCli : public ::testing::Test {
     agent_ = dir_ / "agent.json";
     observations_ = dir_ / "obs.csv";
     out_ = dir_ / "lib";
-    explain::RandomAgentOptions o;
+    testkit::RandomAgentOptions o;
     o.teams = 6;
     o.shared_program = 0.4;
-    tpg::save_agent(explain::make_random_agent(77, o), agent_);
+    tpg::save_agent(testkit::make_random_agent(77, o), agent_);
     // Observations in [0, 1] (the LiDAR's range, where --prune exact is proven) and a NaN row.
     Rng rng(5);
     std::ofstream csv(observations_);

@@ -14,8 +14,15 @@
 #include "core/tpg/compiled_agent.hpp"
 #include "core/tpg/decision.hpp"
 #include "core/tpg/gegelati_dot.hpp"
-#include "explain/synthetic_agent.hpp"
+#include "testkit/synthetic_agent.hpp"
 #include "tests/common/fixtures.hpp"
+
+// The explain tests use the testkit's agents as their own.
+namespace tpgx::explain {
+using testkit::make_cautious_agent;
+using testkit::make_random_agent;
+using testkit::RandomAgentOptions;
+}  // namespace tpgx::explain
 
 namespace tpgx::explain::explain_test {
 

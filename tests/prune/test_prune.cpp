@@ -14,11 +14,15 @@
 #include "core/util/rng.hpp"
 #include "explain/interval_bounds.hpp"
 #include "explain/prune.hpp"
-#include "explain/synthetic_agent.hpp"
+#include "testkit/synthetic_agent.hpp"
 #include "tests/common/fixtures.hpp"
 
 namespace tpgx::explain {
 namespace {
+
+using testkit::make_cautious_agent;
+using testkit::make_random_agent;
+using testkit::RandomAgentOptions;
 
 // Observations in [0, 1]^n: random values, exact 0.0 and 1.0 entries, and all-0 / all-1 corners.
 std::vector<std::vector<double>> box_observations(int n, int count, std::uint64_t seed) {

@@ -13,12 +13,12 @@
 #include "render/graph_layout.hpp"
 #include "render/png_writer.hpp"
 #include "tests/common/fixtures.hpp"
-#include "tests/render/render_testing.hpp"
+#include "testkit/render_agents.hpp"
 
 namespace tpgx::render {
 namespace {
 
-using testing::small_agent;
+using testkit::small_agent;
 
 struct Counts {
   int nodes = 0, edges = 0;
@@ -81,7 +81,7 @@ TEST(GraphDot, LabelsSummariseProgramsAndActions) {
 
 TEST(GraphDot, LongBeamListsEndInACount) {
   tpg::Agent agent = small_agent();
-  agent.programs[0] = testing::program_reading({1, 3, 5, 7, 9, 11});
+  agent.programs[0] = testkit::program_reading({1, 3, 5, 7, 9, 11});
   EXPECT_EQ(program_summary(agent, 0), "P0 · 6 lines · b1,b3,b5,b7,+2");
 }
 
@@ -186,7 +186,7 @@ TEST(GraphDot, LargeGraphsSwitchToScalableSettings) {
   EXPECT_FALSE(choose_graph_layout(151, 10, 150).edge_labels);
   GraphPictureOptions o;
   o.large_graph_teams = 5;
-  const tpg::Agent agent = testing::synthetic_agent(12, 1);
+  const tpg::Agent agent = testkit::synthetic_agent(12, 1);
   const std::string dot = render_graph(agent, o, GraphFormat::kDot);
   EXPECT_NE(dot.find("nslimit"), std::string::npos);
   EXPECT_NE(dot.find("tooltip"), std::string::npos);  // summaries move to tooltips

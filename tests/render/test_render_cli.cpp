@@ -12,7 +12,7 @@
 #include "core/util/json_config.hpp"
 #include "render/graph_layout.hpp"
 #include "render/png_writer.hpp"
-#include "tests/render/render_testing.hpp"
+#include "testkit/render_agents.hpp"
 
 namespace tpgx::render {
 namespace {
@@ -34,7 +34,7 @@ class RenderCli : public ::testing::Test {
     agent_ = dir_ / "agent.json";
     trace_ = dir_ / "trace.json";
     stats_ = dir_ / "stats.json";
-    tpg::save_agent(testing::small_agent(), agent_);
+    tpg::save_agent(testkit::small_agent(), agent_);
   }
   void TearDown() override { fs::remove_all(dir_); }
 

@@ -4,7 +4,7 @@ tpgx_add_test(test_webview SOURCES test_report.cpp LIBS tpgx_webview LABELS webv
 # Agents for the browser test made in code: a long-lived cautious one, and one whose provenance
 # and action labels are hostile markup.
 add_executable(webview_test_agents webview_test_agents.cpp)
-target_link_libraries(webview_test_agents PRIVATE tpgx_explain tpgx_tpg)
+target_link_libraries(webview_test_agents PRIVATE tpgx_explain tpgx_testkit tpgx_tpg)
 
 set(TPGX_BROWSER_DIR ${CMAKE_BINARY_DIR}/webview-browser)
 # npm ci of webview/tests' pinned package-lock.json into the build folder (the source tree keeps

@@ -19,7 +19,7 @@
 #include "explain/json_values.hpp"
 #include "explain/ppo_trace.hpp"
 #include "explain/robustness.hpp"
-#include "explain/synthetic_agent.hpp"
+#include "testkit/synthetic_agent.hpp"
 #include "explain/trace.hpp"
 #include "tests/common/fixtures.hpp"
 #include "webview/base64.hpp"
@@ -163,7 +163,7 @@ void expect_data_matches_trace(const json& data, const explain::EpisodeTrace& tr
 }
 
 TEST(BuildReport, DataEqualsTheTraceOfTheCautiousAgent) {
-  const tpg::Agent agent = explain::make_cautious_agent();
+  const tpg::Agent agent = testkit::make_cautious_agent();
   const forest::ForestConfig config = static50();
   webview::ReportOptions options;
   options.seed = 3;
@@ -196,7 +196,7 @@ TEST(BuildReport, DataEqualsTheTraceOfTheCautiousAgent) {
 }
 
 TEST(BuildReport, HostileStringsNeverAppearAsMarkup) {
-  tpg::Agent agent = explain::make_random_agent(7);
+  tpg::Agent agent = testkit::make_random_agent(7);
   agent.provenance = {{"source", kHostile}};
   for (auto& action : agent.actions) action.label = kHostile;
   webview::ReportOptions options;
@@ -221,7 +221,7 @@ TEST(WriteReport, WritesTheWholeDirectoryAndReplacesIt) {
   options.explained_steps_cap = 2;
   options.replace_foreign = true;  // stale.txt is no report's file: replacing it needs --force
   const webview::ReportFiles report =
-      webview::write_report(explain::make_random_agent(3), static50(), options, dir);
+      webview::write_report(testkit::make_random_agent(3), static50(), options, dir);
   for (const char* name : {"index.html", "report.js", "report.css", "graph.svg", "graph-whole.svg",
                            "importance.svg", "trajectory.png"})
     EXPECT_TRUE(std::filesystem::exists(dir / name)) << name;
@@ -236,7 +236,7 @@ TEST(WriteReport, WritesTheWholeDirectoryAndReplacesIt) {
 TEST(BuildReport, RejectsAnUnknownRoot) {
   webview::ReportOptions options;
   options.root = 99;
-  EXPECT_THROW(webview::build_report(explain::make_random_agent(3), static50(), options),
+  EXPECT_THROW(webview::build_report(testkit::make_random_agent(3), static50(), options),
                ConfigError);
 }
 
@@ -254,7 +254,7 @@ TEST(BuildReport, GegelatiFixtureAgent) {
 
 // Every answer paragraph is the one explain/ writes for that step.
 TEST(BuildReport, AnswersAreExplainsParagraphs) {
-  const tpg::Agent agent = explain::make_random_agent(11);
+  const tpg::Agent agent = testkit::make_random_agent(11);
   webview::ReportOptions options;
   options.seed = 2;
   options.explained_steps_cap = 6;
@@ -319,7 +319,7 @@ TEST(BuildReport, PpoEpisodeAndComparison) {
     EXPECT_EQ(ppo_data["ppo"]["actions"][k], ppo_trace.steps[k].action_id);
   EXPECT_EQ(ppo_data["ppo"]["answers"].size(), ppo_trace.steps.size());
 
-  const tpg::Agent agent = explain::make_cautious_agent();
+  const tpg::Agent agent = testkit::make_cautious_agent();
   options.compare = &model;
   options.compare_origin = "model.json";
   options.explained_steps_cap = 3;

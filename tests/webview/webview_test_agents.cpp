@@ -5,7 +5,7 @@
 #include <string>
 
 #include "core/tpg/agent_file.hpp"
-#include "explain/synthetic_agent.hpp"
+#include "testkit/synthetic_agent.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -14,10 +14,10 @@ int main(int argc, char** argv) {
   }
   const std::filesystem::path dir = argv[1];
   std::filesystem::create_directories(dir);
-  tpgx::tpg::save_agent(tpgx::explain::make_cautious_agent(), dir / "cautious.json");
+  tpgx::tpg::save_agent(tpgx::testkit::make_cautious_agent(), dir / "cautious.json");
 
   const std::string hostile = "</script><img src=x onerror=alert(1)>";
-  tpgx::tpg::Agent agent = tpgx::explain::make_random_agent(7);
+  tpgx::tpg::Agent agent = tpgx::testkit::make_random_agent(7);
   agent.provenance = {{"source", hostile}, {"notes", {hostile, "a & b <!-- c -->"}}};
   for (auto& action : agent.actions) action.label = hostile + " " + std::to_string(action.id);
   tpgx::tpg::save_agent(agent, dir / "hostile.json");

@@ -1,4 +1,4 @@
-#include "explain/synthetic_agent.hpp"
+#include "testkit/synthetic_agent.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -7,7 +7,7 @@
 #include "core/forest/config.hpp"
 #include "core/util/rng.hpp"
 
-namespace tpgx::explain {
+namespace tpgx::testkit {
 namespace {
 
 using tpg::Line;
@@ -118,4 +118,4 @@ tpg::Agent make_cautious_agent() {
   return agent;
 }
 
-}  // namespace tpgx::explain
+}  // namespace tpgx::testkit

@@ -5,7 +5,7 @@
 
 #include "core/tpg/agent.hpp"
 
-namespace tpgx::explain {
+namespace tpgx::testkit {
 
 struct RandomAgentOptions {
   int teams = 6;            // team i points only to teams j > i (acyclic); team 0 is a root
@@ -27,4 +27,4 @@ tpg::Agent make_random_agent(std::uint64_t seed, const RandomAgentOptions& optio
 // 40 actions).
 tpg::Agent make_cautious_agent();
 
-}  // namespace tpgx::explain
+}  // namespace tpgx::testkit

@@ -1,5 +1,6 @@
 #pragma once
-// Agents for the render tests and benchmarks, built in code so they run without fixtures.
+// Agents for the render tests and benchmarks (each program reads chosen beams), built in code so
+// they run without fixtures.
 #include <algorithm>
 #include <cstdint>
 #include <vector>
@@ -9,7 +10,7 @@
 #include "core/tpg/agent.hpp"
 #include "core/util/rng.hpp"
 
-namespace tpgx::render::testing {
+namespace tpgx::testkit {
 
 // A program whose effective lines read `beams` (r0 = sum of them), after one intron line.
 inline tpg::Program program_reading(const std::vector<std::uint16_t>& beams) {
@@ -83,4 +84,4 @@ inline tpg::Agent synthetic_agent(std::uint32_t teams, std::uint64_t seed) {
   return agent;
 }
 
-}  // namespace tpgx::render::testing
+}  // namespace tpgx::testkit
