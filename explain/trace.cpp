@@ -159,7 +159,8 @@ EpisodeTrace trace_episode(const tpg::Agent& agent, const tpg::CompiledAgent& co
 EpisodeTrace trace_observations(const tpg::Agent& agent, const ObservationTable& table,
                                 std::uint32_t root) {
   if (table.width != static_cast<std::size_t>(agent.observation_size))
-    throw ConfigError("the observations have " + std::to_string(table.width) +
+    throw ConfigError((table.origin.empty() ? std::string() : table.origin + ": ") +
+                      "the observations have " + std::to_string(table.width) +
                       " values per row but the agent reads " +
                       std::to_string(agent.observation_size));
   EpisodeTrace trace;

@@ -44,6 +44,7 @@ bool parse_cell(const std::string& cell, double& out) {
 ObservationTable parse_observation_csv(const std::string& text, const std::string& origin,
                                        std::size_t expected_width) {
   ObservationTable table;
+  table.origin = origin;
   table.width = expected_width;
   TextLines lines(text);
   std::string_view line;

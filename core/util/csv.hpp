@@ -9,6 +9,7 @@
 namespace tpgx {
 
 struct ObservationTable {
+  std::string origin;          // the file (or text) it was read from, for errors
   std::size_t width = 0;       // values per observation
   std::vector<double> values;  // row-major, rows() * width
   std::size_t rows() const { return width ? values.size() / width : 0; }

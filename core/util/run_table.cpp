@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <set>
 #include <string_view>
 
@@ -42,12 +43,19 @@ bool parse_seed(const std::string& cell, std::uint64_t& out) {
   out = std::strtoull(cell.c_str(), nullptr, 10);
   return errno != ERANGE;
 }
+std::string join_cells(const std::vector<std::string>& cells) {
+  std::string out;
+  for (const std::string& c : cells) out += (out.empty() ? "" : ",") + c;
+  return out;
+}
+
 }  // namespace
 
 RunTable parse_run_table(const std::string& text, const std::string& origin) {
   RunTable table;
   bool versioned = false, headed = false;
   std::size_t seed_column = 0, width = 0;
+  std::map<std::pair<std::vector<std::string>, std::uint64_t>, std::size_t> first_line;
   TextLines lines(text);
   std::string_view line;
   while (lines.next(line)) {
@@ -100,6 +108,13 @@ RunTable parse_run_table(const std::string& text, const std::string& origin) {
         row.figures.push_back(v);
       }
     }
+    // One run per (group, seed): a repeated one would weigh twice in every aggregate.
+    const auto [it, fresh] =
+        first_line.emplace(std::make_pair(row.group, row.seed), lines.number());
+    if (!fresh)
+      throw ConfigError(at + ", column 'seed': the run with seed " + std::to_string(row.seed) +
+                        (row.group.empty() ? std::string() : " of " + join_cells(row.group)) +
+                        " is already on line " + std::to_string(it->second));
     table.rows.push_back(std::move(row));
   }
   if (!versioned)

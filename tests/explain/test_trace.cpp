@@ -7,6 +7,7 @@
 
 #include "core/tpg/agent_file.hpp"
 #include "core/util/atomic_file.hpp"
+#include "core/util/csv.hpp"
 #include "core/util/json_config.hpp"
 #include "explain/episode.hpp"
 #include "explain/trace.hpp"
@@ -303,6 +304,17 @@ TEST(Trace, RejectsAnAgentThatDoesNotFit) {
   EXPECT_THROW(trace_episode(agent, narrow, 0, 0), ConfigError);
   agent.actions[0].id = 40;
   EXPECT_THROW(trace_episode(agent, study_forest(), 0, 0), ConfigError);
+}
+
+TEST(Trace, ObservationsOfTheWrongWidthNameTheirFile) {
+  const ObservationTable table = parse_observation_csv("1,2,3\n4,5,6\n", "obs.csv", 0);
+  try {
+    trace_observations(random_agent(1), table, 0);
+    ADD_FAILURE() << "accepted 3 values per row for a 72-beam agent";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(),
+                 "obs.csv: the observations have 3 values per row but the agent reads 72");
+  }
 }
 
 }  // namespace

@@ -133,6 +133,13 @@ TEST(RunTable, ParsesGroupsSeedsAndFigures) {
   EXPECT_EQ(run_table_to_csv(again), run_table_to_csv(t));
 }
 
+TEST(RunTable, ARunListedTwiceIsRefused) {
+  EXPECT_EQ(error_of("# tpg-explain-runs 1\nsetting,mode,seed,acc\ns,m,1,3\ns,n,1,3\ns,m,1,4\n"),
+            "runs.csv: line 5, column 'seed': the run with seed 1 of s,m is already on line 3");
+  EXPECT_EQ(error_of("# tpg-explain-runs 1\nseed,acc\n7,3\n7,3\n"),
+            "runs.csv: line 4, column 'seed': the run with seed 7 is already on line 3");
+}
+
 TEST(RunTable, ErrorsNameTheLineAndTheColumn) {
   EXPECT_NE(error_of("seed,acc\n1,2\n").find("line 1: expected the version line"),
             std::string::npos);
