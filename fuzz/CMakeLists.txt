@@ -10,7 +10,7 @@ endif()
 set(TPGX_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
                     -fno-omit-frame-pointer)
 # The loaders' libraries get coverage instrumentation too, so the fuzzer sees inside them.
-foreach(lib tpgx_util tpgx_forest tpgx_tpg tpgx_train tpgx_explain tpgx_ppo)
+foreach(lib tpgx_util tpgx_forest tpgx_corridor tpgx_env tpgx_tpg tpgx_train tpgx_explain tpgx_ppo)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${TPGX_FUZZ_FLAGS})
   endif()
@@ -43,7 +43,7 @@ endfunction()
 
 tpgx_add_fuzzer(agent_json LIBS tpgx_tpg)
 tpgx_add_fuzzer(train_params LIBS tpgx_tpg)
-tpgx_add_fuzzer(forest_config LIBS tpgx_forest)
+tpgx_add_fuzzer(forest_config LIBS tpgx_env tpgx_forest)
 tpgx_add_fuzzer(gegelati_dot LIBS tpgx_tpg)
 tpgx_add_fuzzer(observation_csv LIBS tpgx_util)
 tpgx_add_fuzzer(run_table LIBS tpgx_util)

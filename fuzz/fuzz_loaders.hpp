@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/env/episode.hpp"
 #include "core/forest/config.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/compiled_agent.hpp"
@@ -72,14 +73,18 @@ inline void run_train_params(const std::string& text) {
   } catch (const ConfigError&) {}
 }
 
-// Environment configs (docs/env-config-format.md): accepted configs round-trip exactly.
+// Environment configs of every kind (docs/env-config-format.md, docs/corridor-format.md), read
+// as the commands read them: accepted configs round-trip exactly, and an episode of them runs.
 inline void run_forest_config(const std::string& text) {
   try {
-    const forest::ForestConfig config =
-        forest::forest_config_from_json(parse_json_text(text, "env.json"), "env.json");
-    check(forest::forest_config_from_json(forest::forest_config_to_json(config), "again.json") ==
-              config,
+    const env::EnvConfig config =
+        env::env_config_from_json(parse_json_text(text, "env.json"), "env.json");
+    check(env::env_config_from_json(env::env_config_to_json(config), "again.json") == config,
           "env config round trip");
+    if (config.corridor()) {
+      env::CorridorEpisode episode(*config.corridor());
+      for (int k = 0; k < 4 && !episode.done(); ++k) episode.step(k % config.nb_actions());
+    }
   } catch (const ConfigError&) {}
 }
 

@@ -24,20 +24,6 @@ std::size_t max_forest_size(const ForestConfig& c) {
 
 }  // namespace
 
-const char* outcome_name(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::Running:
-      return "running";
-    case Outcome::Collision:
-      return "collision";
-    case Outcome::Goal:
-      return "goal";
-    case Outcome::Truncated:
-      return "truncation";
-  }
-  return "unknown";
-}
-
 ForestEnv::ForestEnv(const ForestConfig& config)
     : config_(config),
       lidar_(config),

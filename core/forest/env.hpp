@@ -10,12 +10,13 @@
 #include "core/forest/dynamics.hpp"
 #include "core/forest/forest.hpp"
 #include "core/forest/lidar.hpp"
+#include "core/util/episode_outcome.hpp"
 
 namespace tpgx::forest {
 
-enum class Outcome : std::uint8_t { Running, Collision, Goal, Truncated };
-// "running", "collision", "goal", "truncation".
-const char* outcome_name(Outcome outcome);
+// The outcome of an episode (core/util/episode_outcome.hpp), under its historical name.
+using tpgx::Outcome;
+using tpgx::outcome_name;
 
 // Terminal rewards of the study (both agents).
 inline constexpr double kCollisionReward = -25;

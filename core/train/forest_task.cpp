@@ -10,32 +10,19 @@
 
 namespace tpgx::train {
 
-std::string ForestLearningEnvironment::action_label(int action) const {
-  return forest::action_label(env_.config(), action);
+tpg::EnvironmentFactory environment_factory(const env::EnvConfig& config) {
+  if (const forest::ForestConfig* forest = config.forest())
+    return forest_environment_factory(*forest);
+  return [corridor = *config.corridor()] {
+    return std::make_unique<EpisodeLearningEnvironment<env::CorridorEpisode>>(corridor);
+  };
 }
 
 tpg::EnvironmentFactory forest_environment_factory(const forest::ForestConfig& config) {
   return [config] { return std::make_unique<ForestLearningEnvironment>(config); };
 }
 
-EpisodeResult run_episode(forest::ForestEnv& env, std::uint64_t seed, const Policy& policy,
-                          forest::NoisyLidar* noise) {
-  env.reset(seed);
-  if (noise) noise->reset(seed);
-  EpisodeResult r;
-  r.seed = seed;
-  while (!env.done()) {
-    env.step(policy(noise ? noise->observe(env.lidar_distances()) : env.observation()));
-    r.ppo_return += env.last_ppo_reward();
-  }
-  r.outcome = env.outcome();
-  r.final_y = env.y();
-  r.steps = env.steps();
-  r.tpg_score = env.tpg_score();
-  return r;
-}
-
-EvalSummary evaluate(const forest::ForestConfig& config, std::uint64_t first, std::uint64_t last,
+EvalSummary evaluate(const env::EnvConfig& config, std::uint64_t first, std::uint64_t last,
                      const PolicyFactory& make_policy, int threads,
                      const forest::LidarNoise& noise) {
   if (last < first) throw std::invalid_argument("empty seed range");
@@ -43,12 +30,13 @@ EvalSummary evaluate(const forest::ForestConfig& config, std::uint64_t first, st
   s.episodes.resize(static_cast<std::size_t>(last - first + 1));
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
-    forest::ForestEnv env(config);
-    const Policy policy = make_policy();
-    forest::NoisyLidar noisy(noise, config.n_lidar_beams, config.lidar_range);
-    forest::NoisyLidar* seen = noise.active() ? &noisy : nullptr;
-    for (std::size_t i = next++; i < s.episodes.size(); i = next++)
-      s.episodes[i] = run_episode(env, first + i, policy, seen);
+    env::with_episode(config, [&](auto& episode) {
+      const Policy policy = make_policy();
+      forest::NoisyLidar noisy(noise, config.observation_size(), config.reading_range());
+      forest::NoisyLidar* seen = noise.active() ? &noisy : nullptr;
+      for (std::size_t i = next++; i < s.episodes.size(); i = next++)
+        s.episodes[i] = run_episode(episode, first + i, policy, seen);
+    });
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
