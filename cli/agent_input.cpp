@@ -49,14 +49,14 @@ std::string short_number(double value) {
   return buf;
 }
 
-train::PolicyFactory policy_argument(const std::string& path, const forest::ForestConfig& env,
+train::PolicyFactory policy_argument(const std::string& path, const env::EnvConfig& env,
                                      const std::string& env_name, int root) {
   if (is_ppo_model_file(path)) return ppo_policy_from_file(path);
   const tpg::Agent agent = load_agent_argument(path);
-  if (agent.observation_size != env.n_lidar_beams)
+  if (agent.observation_size != env.observation_size())
     throw tpgx::ConfigError(path + ": the agent reads " + std::to_string(agent.observation_size) +
                             " values but " + env_name + " has " +
-                            std::to_string(env.n_lidar_beams) + " beams");
+                            std::to_string(env.observation_size()) + " beams");
   if (root < 0 || static_cast<std::size_t>(root) >= agent.roots.size())
     throw tpgx::ConfigError("--root: " + std::to_string(root) + " does not exist");
   return train::agent_policy(agent, static_cast<std::size_t>(root));

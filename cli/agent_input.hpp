@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <string>
 
+#include "core/env/env_config.hpp"
 #include "core/forest/config.hpp"
 #include "core/tpg/agent.hpp"
 #include "core/train/forest_task.hpp"
@@ -25,7 +26,7 @@ std::string short_number(double value);
 // The policy an evaluation runs for AGENT: a PPO model file (greedy), or a TPG agent's root
 // `root`. Throws tpgx::ConfigError when the agent does not fit `env` (named `env_name`) or the root
 // does not exist.
-train::PolicyFactory policy_argument(const std::string& path, const forest::ForestConfig& env,
+train::PolicyFactory policy_argument(const std::string& path, const env::EnvConfig& env,
                                      const std::string& env_name, int root = 0);
 
 // The AGENT of a command on recorded observations of any environment (`why --observations`,

@@ -12,6 +12,7 @@
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
 #include "cli/output_path.hpp"
+#include "core/env/env_config.hpp"
 #include "core/forest/config.hpp"
 #include "core/ppo/model.hpp"
 #include "core/tpg/agent_file.hpp"
@@ -28,10 +29,10 @@
 #include "explain/program_formula.hpp"
 #include "explain/robustness.hpp"
 #include "explain/stats.hpp"
-#include "explain/why_document.hpp"
 #include "explain/trace.hpp"
 #include "explain/trace_compare.hpp"
 #include "explain/trace_json.hpp"
+#include "explain/why_document.hpp"
 
 namespace tpgx::cli {
 namespace {
@@ -111,7 +112,7 @@ int run_trace(const TraceArgs& a) {
   if (a.agent.empty() || a.env.empty() || a.output.empty())
     throw ConfigError(
         "trace AGENT --env ENV.json --seed S -o TRACE.json: AGENT, --env and -o are required");
-  const forest::ForestConfig config = forest::load_forest_config(a.env);
+  const env::EnvConfig config = env::load_env_config(a.env);
   const bool ppo = ppo::is_model_file(a.agent);
   const EpisodeTrace trace =
       ppo ? trace_ppo_episode(ppo::load_model(a.agent), config, a.seed)
@@ -196,7 +197,7 @@ std::string stats_text(const tpg::Agent& agent, const UsageStats& s) {
   print_distribution(out, "smallest margin per decision", s.decision_margin);
   if (s.importance) {
     const BeamImportance& m = *s.importance;
-    const InputNames names = lidar_input_names(m.sum_abs_shapley.size());
+    const InputNames names = env_input_names(s.config);
     std::vector<std::size_t> order(m.sum_abs_shapley.size());
     for (std::size_t b = 0; b < order.size(); ++b) order[b] = b;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
@@ -219,7 +220,7 @@ std::string stats_text(const tpg::Agent& agent, const UsageStats& s) {
 int run_stats(const StatsArgs& a) {
   refuse_output_over_input(a.output, {a.agent, a.env});
   const tpg::Agent agent = load_agent_argument(a.agent);
-  const forest::ForestConfig config = forest::load_forest_config(a.env);
+  const env::EnvConfig config = env::load_env_config(a.env);
   const SeedRange seeds = parse_seed_range(a.seeds, "--seeds");
   UsageStats stats = collect_stats(agent, config, seeds, a.root);
   if (!a.no_importance) stats.importance = collect_importance(agent, config, seeds, a.root);
@@ -348,7 +349,7 @@ std::string certified_radius_text(const EpisodeTrace& t, const StepExplanation& 
       if (c->found) nearest = std::min(nearest, std::abs(c->threshold - th.value));
   if (std::isfinite(nearest))
     out << "  the nearest single-beam change of action found is "
-        << num(nearest * t.config.lidar_range) << " m away\n";
+        << num(nearest * t.config.reading_range()) << " m away\n";
   return out.str();
 }
 

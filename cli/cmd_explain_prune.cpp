@@ -4,6 +4,7 @@
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
 #include "cli/output_path.hpp"
+#include "core/env/env_config.hpp"
 #include "core/forest/config.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/util/json_config.hpp"
@@ -26,7 +27,7 @@ int run_prune(const PruneOptions& o) {
     result = explain::prune_exact(agent);
   } else {
     if (o.env.empty()) throw tpgx::ConfigError("--env: required for --tier verified");
-    const forest::ForestConfig env = forest::load_forest_config(o.env);
+    const env::EnvConfig env = env::load_env_config(o.env);
     const auto corpus = parse_seed_range(o.corpus, "--corpus-seeds");
     const auto verify = parse_seed_range(o.verify, "--verify-seeds");
     if (!(corpus.last < verify.first || verify.last < corpus.first))

@@ -45,19 +45,19 @@ struct WhatifArgs {
 std::string outcome_text(const EpisodeTrace& t, const AlternativeOutcome& o) {
   std::string s = forest::outcome_name(o.outcome);
   s += " after " + std::to_string(o.steps) + " steps, y " + num(o.final_y);
-  if (o.outcome != forest::Outcome::Goal) s += " (goal at " + num(t.config.goal_y()) + ")";
+  if (o.outcome != forest::Outcome::Goal) s += " (goal at " + num(t.config.goal_progress()) + ")";
   return s;
 }
 
 std::string action_text(const EpisodeTrace& t, int action) {
-  return std::to_string(action) + " \"" + forest::action_label(t.config, action) + "\"";
+  return std::to_string(action) + " \"" + t.config.action_label(action) + "\"";
 }
 
 std::string whatif_text(const EpisodeTrace& t, const WhatifResult& r, double seconds) {
   std::ostringstream out;
   const std::string taken =
       r.hold == 1 ? "taken at" : "held for " + std::to_string(r.hold) + " steps from";
-  out << "whatif: seed " << r.seed << ", root " << r.root << ", " << t.config.nb_actions
+  out << "whatif: seed " << r.seed << ", root " << r.root << ", " << t.config.nb_actions()
       << " actions each " << taken << " steps " << r.first_step << ".." << r.last_step << " of "
       << t.steps.size() << ", the agent's policy afterwards\n";
   out << "recorded: " << outcome_text(t, r.recorded) << "\n";

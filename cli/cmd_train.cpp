@@ -19,6 +19,7 @@
 #include "cli/output_path.hpp"
 #include "cli/ppo_commands.hpp"
 #include "cli/process_context.hpp"
+#include "core/env/env_config.hpp"
 #include "core/forest/config.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/evolution/trainer.hpp"
@@ -86,29 +87,29 @@ int run_train(const TrainOptions& o) {
   const dist::MpiSession& session = mpi_session();
   std::ostream& log = is_lead_process() ? std::cerr : g_silent;
   std::unique_ptr<tpg::Trainer> trainer_owner;
-  forest::ForestConfig env;
+  env::EnvConfig env;
   tpg::TrainParams params;
   tpg::TrainerSetup setup;
   std::filesystem::path checkpoint;
   std::string setup_error;
   try {
     if (o.params.empty()) throw tpgx::ConfigError("--params: required for --algo tpg");
-    env = forest::load_forest_config(o.env);
+    env = env::load_env_config(o.env);
     params = tpg::load_train_params(o.params);
     if (o.generations >= 0) params.nbGenerations = o.generations;
-    if (params.tpg.nbActions != 0 && params.tpg.nbActions != env.nb_actions)
+    if (params.tpg.nbActions != 0 && params.tpg.nbActions != env.nb_actions())
       throw tpgx::ConfigError(
           o.params + ": field 'mutation.tpg.nbActions': " + std::to_string(params.tpg.nbActions) +
-          " does not match the environment's " + std::to_string(env.nb_actions) + " actions");
-    if (params.maxNbActionsPerEval > env.max_steps)
+          " does not match the environment's " + std::to_string(env.nb_actions()) + " actions");
+    if (params.maxNbActionsPerEval > env.max_steps())
       log << "note: maxNbActionsPerEval " << params.maxNbActionsPerEval
-          << " > the environment's max_steps " << env.max_steps << ": episodes end at "
-          << env.max_steps << "\n";
+          << " > the environment's max_steps " << env.max_steps() << ": episodes end at "
+          << env.max_steps() << "\n";
     setup.params = params;
-    setup.make_environment = train::forest_environment_factory(env);
+    setup.make_environment = train::environment_factory(env);
     setup.run_seed = o.seed;
     setup.threads = worker_threads(o.threads > 0 ? o.threads : params.nbThreads);
-    setup.environment_description = forest::forest_config_to_json(env);
+    setup.environment_description = env::env_config_to_json(env);
     setup.distribution = session.distribution();
     trainer_owner = std::make_unique<tpg::Trainer>(setup);
     tpg::Trainer& trainer = *trainer_owner;
@@ -244,7 +245,7 @@ struct EvalOptions {
 };
 
 int run_eval(const EvalOptions& o) {
-  const forest::ForestConfig env = forest::load_forest_config(o.env);
+  const env::EnvConfig env = env::load_env_config(o.env);
   const SeedRange seeds = parse_seed_range(o.seeds, "--seeds");
   const int threads = worker_threads(o.threads);
   forest::validate_lidar_noise(o.noise);

@@ -8,6 +8,7 @@
 #include "cli/agent_input.hpp"
 #include "cli/command.hpp"
 #include "cli/output_path.hpp"
+#include "core/env/env_config.hpp"
 #include "core/forest/config.hpp"
 #include "core/ppo/model.hpp"
 #include "core/util/csv.hpp"
@@ -39,7 +40,7 @@ webview::ReportFiles build(ReportArgs& a) {
     return webview::build_observation_report(agent, table, a.options);
   }
   if (a.env.empty()) throw ConfigError("report: --env ENV.json is required (or --observations)");
-  const forest::ForestConfig config = forest::load_forest_config(a.env);
+  const env::EnvConfig config = env::load_env_config(a.env);
   if (!a.stats_seeds.empty())
     a.options.stats_seeds = parse_seed_range(a.stats_seeds, "--stats-seeds");
   if (ppo::is_model_file(a.agent)) {

@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "cli/output_path.hpp"
+#include "core/env/env_config.hpp"
 #include "core/forest/config.hpp"
 #include "core/ppo/config.hpp"
 #include "core/ppo/model.hpp"
@@ -42,7 +43,9 @@ int run_ppo_training(const PpoTrainRequest& q) {
   if (q.steps == 0) throw ConfigError("--steps: required for --algo ppo (total environment steps)");
   if (q.output.empty()) throw ConfigError("-o: required");
   refuse_output_over_input(q.output, {q.env, q.config, q.curve});
-  const forest::ForestConfig env = forest::load_forest_config(q.env);
+  // PPO trains on the drone forest only (the corridor runs every TPG command;
+  // docs/architecture.md).
+  const forest::ForestConfig env = env::load_env_config(q.env).require_forest("train --algo ppo");
   const ppo::PpoConfig config =
       q.config.empty() ? ppo::PpoConfig{} : ppo::load_ppo_config(q.config);
   ppo::PpoTrainer trainer({config, env, q.seed, q.threads});

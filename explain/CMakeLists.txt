@@ -24,7 +24,7 @@ else()
   set(TPGX_EXPLAIN_BOOST Boost::boost)
 endif()
 target_link_libraries(tpgx_explain
-  PUBLIC tpgx_tpg tpgx_forest tpgx_ppo tpgx_util nlohmann_json::nlohmann_json
+  PUBLIC tpgx_tpg tpgx_env tpgx_forest tpgx_ppo tpgx_util nlohmann_json::nlohmann_json
   PRIVATE ${TPGX_EXPLAIN_BOOST})
 
 # Pruning with proof (docs/pruning.md): interval bounds and the prune tiers.

@@ -110,7 +110,7 @@ std::string answer_metres(double metres) {
 }
 
 InputNames trace_input_names(const EpisodeTrace& trace) {
-  return trace.has_environment ? lidar_input_names(trace.observation_size) : generic_input_names();
+  return trace.has_environment ? env_input_names(trace.config) : generic_input_names();
 }
 
 DecisionAnswer answer_decision(const EpisodeTrace& trace, const StepExplanation& e,
@@ -125,7 +125,7 @@ DecisionAnswer answer_decision(const EpisodeTrace& trace, const StepExplanation&
   const auto path = trace.path(e.step);
   a.has_path = !path.empty();
   const auto distance = [&](double value) {
-    return trace.has_environment ? value * trace.config.lidar_range : kNoDistance;
+    return trace.has_environment ? value * trace.config.reading_range() : kNoDistance;
   };
   if (a.has_path) {
     const TeamVisit& last = path.back();
@@ -243,9 +243,10 @@ std::vector<AnswerBeam> top_values(const EpisodeTrace& trace, std::size_t step,
   std::vector<AnswerBeam> out;
   const auto observation = trace.observation(step);
   for (std::uint16_t b : order)
-    out.push_back({b, observation[b],
-                   trace.has_environment ? observation[b] * trace.config.lidar_range : kNoDistance,
-                   values[b]});
+    out.push_back(
+        {b, observation[b],
+         trace.has_environment ? observation[b] * trace.config.reading_range() : kNoDistance,
+         values[b]});
   return out;
 }
 
@@ -267,8 +268,8 @@ PpoAnswer ppo_answer(const EpisodeTrace& trace, std::size_t step, const PpoAttri
   p.step = static_cast<std::uint32_t>(step);
   p.action_id = a.action;
   p.runner_up_id = a.runner_up;
-  p.action_label = forest::action_label(trace.config, a.action);
-  p.runner_up_label = forest::action_label(trace.config, a.runner_up);
+  p.action_label = trace.config.action_label(a.action);
+  p.runner_up_label = trace.config.action_label(a.runner_up);
   p.margin = a.value;
   p.top_ig = top_values(trace, step, a.integrated_gradients);
   p.has_shapley = a.has_shapley;

@@ -1,6 +1,5 @@
 #include "explain/episode.hpp"
 
-#include "core/forest/actions.hpp"
 #include "core/util/json_config.hpp"
 
 namespace tpgx::explain {
@@ -13,25 +12,26 @@ tpg::VertexRef root_vertex(const tpg::Agent& agent, std::uint32_t root) {
   return agent.roots[root];
 }
 
-void check_agent_fits(const tpg::Agent& agent, const forest::ForestConfig& config) {
-  if (agent.observation_size != config.n_lidar_beams)
+void check_agent_fits(const tpg::Agent& agent, const env::EnvConfig& config) {
+  if (agent.observation_size != config.observation_size())
     throw ConfigError("the agent reads " + std::to_string(agent.observation_size) +
-                      " inputs but the environment has " + std::to_string(config.n_lidar_beams) +
-                      " LiDAR beams (n_lidar_beams)");
+                      " inputs but the environment has " +
+                      std::to_string(config.observation_size()) +
+                      (config.is_forest() ? " LiDAR beams (n_lidar_beams)" : " beams (n_beams)"));
   for (std::size_t v = 0; v < agent.actions.size(); ++v) {
     const int id = agent.actions[v].id;
-    if (id < 0 || id >= config.nb_actions)
+    if (id < 0 || id >= config.nb_actions())
       throw ConfigError("action vertex " + std::to_string(v) + " has action id " +
                         std::to_string(id) + " but the environment has " +
-                        std::to_string(config.nb_actions) + " actions (nb_actions)");
+                        std::to_string(config.nb_actions()) + " actions (nb_actions)");
   }
 }
 
-std::string action_vertex_label(const tpg::Agent& agent, const forest::ForestConfig& config,
+std::string action_vertex_label(const tpg::Agent& agent, const env::EnvConfig& config,
                                 std::uint32_t vertex) {
   const tpg::ActionVertex& action = agent.actions.at(vertex);
   if (!action.label.empty()) return action.label;
-  return forest::action_label(config, action.id);
+  return config.action_label(action.id);
 }
 
 std::string vertex_name(tpg::VertexRef vertex) {

@@ -1,13 +1,13 @@
 #pragma once
-// One episode of an agent in the drone forest, with a recorder watching it. The same loop (and
-// the same templated tpg::decide) serves untraced runs, traces and statistics, so a traced
-// decision is exactly the untraced one: only the recorder's hooks differ.
+// One episode of an agent in any environment of the seam (core/env), with a recorder watching it.
+// The same loop (and the same templated tpg::decide) serves untraced runs, traces and statistics,
+// so a traced decision is exactly the untraced one: only the recorder's hooks differ.
 #include <cstdint>
 #include <limits>
 #include <string>
 
-#include "core/forest/config.hpp"
-#include "core/forest/env.hpp"
+#include "core/env/env_config.hpp"
+#include "core/env/episode.hpp"
 #include "core/tpg/agent.hpp"
 #include "core/tpg/compiled_agent.hpp"
 #include "core/tpg/decision.hpp"
@@ -16,15 +16,17 @@ namespace tpgx::explain {
 
 // A recorder is a tpg decision observer with two more hooks around each step.
 struct NullRecorder : tpg::NullObserver {
-  void before_decision(const forest::ForestEnv& /*env*/) {}
-  void after_step(const forest::ForestEnv& /*env*/, const tpg::Decision& /*decision*/) {}
+  template <class Env>
+  void before_decision(const Env& /*env*/) {}
+  template <class Env>
+  void after_step(const Env& /*env*/, const tpg::Decision& /*decision*/) {}
 };
 
-// Runs the episode of `seed` from `root` to its end (collision, goal or truncation).
-template <class Recorder>
-forest::Outcome play_episode(const tpg::CompiledAgent& agent, tpg::DecisionState& state,
-                             forest::ForestEnv& env, std::uint64_t seed, tpg::VertexRef root,
-                             Recorder& recorder) {
+// Runs the episode of `seed` from `root` to its end (collision, goal or truncation). `Env` is a
+// final episode type (env::with_episode), so the loop calls the simulator directly.
+template <class Env, class Recorder>
+Outcome play_episode(const tpg::CompiledAgent& agent, tpg::DecisionState& state, Env& env,
+                     std::uint64_t seed, tpg::VertexRef root, Recorder& recorder) {
   env.reset(seed);
   while (!env.done()) {
     recorder.before_decision(env);
@@ -39,12 +41,12 @@ forest::Outcome play_episode(const tpg::CompiledAgent& agent, tpg::DecisionState
 // naming the index and the number of roots when it is out of range.
 tpg::VertexRef root_vertex(const tpg::Agent& agent, std::uint32_t root);
 
-// Checks that the agent can act in the environment: as many inputs as LiDAR beams and every
-// action id in [0, nb_actions). Throws tpgx::ConfigError saying what does not fit.
-void check_agent_fits(const tpg::Agent& agent, const forest::ForestConfig& config);
+// Checks that the agent can act in the environment: as many inputs as the environment's beams
+// and every action id in [0, nb_actions). Throws tpgx::ConfigError saying what does not fit.
+void check_agent_fits(const tpg::Agent& agent, const env::EnvConfig& config);
 
-// The label of action vertex `vertex`: the agent's own label, else the forest's.
-std::string action_vertex_label(const tpg::Agent& agent, const forest::ForestConfig& config,
+// The label of action vertex `vertex`: the agent's own label, else the environment's.
+std::string action_vertex_label(const tpg::Agent& agent, const env::EnvConfig& config,
                                 std::uint32_t vertex);
 
 // "T3" for team 3, "A5" for action vertex 5 (the notation of traces and reports).

@@ -41,7 +41,7 @@ void BeamImportance::thin_samples() {
   }
 }
 
-BeamImportance collect_importance(const tpg::Agent& agent, const forest::ForestConfig& config,
+BeamImportance collect_importance(const tpg::Agent& agent, const env::EnvConfig& config,
                                   SeedRange seeds, std::uint32_t root) {
   check_agent_fits(agent, config);
   (void)root_vertex(agent, root);

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/forest/config.hpp"
+#include "core/env/env_config.hpp"
 #include "core/tpg/agent.hpp"
 #include "core/util/seed_range.hpp"
 #include "explain/attribution.hpp"
@@ -39,7 +39,7 @@ inline constexpr std::size_t kImportanceSamples = 600;
 
 // Traces seeds.first..seeds.last from `root` and attributes every decision (explain_step's
 // Shapley values, no thresholds). Deterministic. Throws as collect_stats.
-BeamImportance collect_importance(const tpg::Agent& agent, const forest::ForestConfig& config,
+BeamImportance collect_importance(const tpg::Agent& agent, const env::EnvConfig& config,
                                   SeedRange seeds, std::uint32_t root = 0);
 // The same over the given explanations (a report's, already computed).
 BeamImportance importance_of(std::size_t beams, const std::vector<StepExplanation>& explanations,

@@ -24,6 +24,21 @@ InputNames lidar_input_names(std::size_t beams) {
   return names;
 }
 
+InputNames corridor_input_names(std::size_t beams) {
+  static const char* const kHalfCompass[] = {"right", "fwd-right", "fwd", "fwd-left", "left"};
+  InputNames names;
+  names.prefix = "b";
+  for (std::size_t i = 0; i < beams; ++i)
+    names.directions.emplace_back(
+        kHalfCompass[beams == 1 ? 2 : (8 * i + beams - 1) / (2 * (beams - 1))]);
+  return names;
+}
+
+InputNames env_input_names(const env::EnvConfig& config) {
+  const auto n = static_cast<std::size_t>(config.observation_size());
+  return config.is_forest() ? lidar_input_names(n) : corridor_input_names(n);
+}
+
 InputNames generic_input_names() { return InputNames{}; }
 
 }  // namespace tpgx::explain

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/env/env_config.hpp"
+
 namespace tpgx::explain {
 
 struct InputNames {
@@ -21,6 +23,11 @@ struct InputNames {
 // +y is forward; the direction is the nearest of eight: "right", "fwd-right", "fwd", "fwd-left",
 // "left", "back-left", "back", "back-right".
 InputNames lidar_input_names(std::size_t beams);
+// The corridor's beams: beam i points 180 i / (n - 1) degrees counter-clockwise from +x, from
+// "right" through "fwd" to "left" (the nearest of five).
+InputNames corridor_input_names(std::size_t beams);
+// The names of an environment's inputs (the forest's LiDAR, the corridor's beams).
+InputNames env_input_names(const env::EnvConfig& config);
 // Inputs of an environment explain/ knows nothing about: "x0", "x1", ...
 InputNames generic_input_names();
 

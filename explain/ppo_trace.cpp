@@ -1,7 +1,6 @@
 #include "explain/ppo_trace.hpp"
 
-#include "core/forest/actions.hpp"
-#include "core/forest/env.hpp"
+#include "core/env/episode.hpp"
 #include "core/util/json_config.hpp"
 #include "core/util/sha256.hpp"
 #include "explain/ppo_attribution.hpp"
@@ -12,33 +11,35 @@ std::string ppo_model_hash(const ppo::PpoModel& model) {
   return sha256_hex(ppo::model_to_json(model).dump());
 }
 
-EpisodeTrace trace_ppo_episode(const ppo::PpoModel& model, const forest::ForestConfig& config,
+EpisodeTrace trace_ppo_episode(const ppo::PpoModel& model, const env::EnvConfig& config,
                                std::uint64_t seed) {
-  if (model.policy.inputs() != config.n_lidar_beams)
+  if (model.policy.inputs() != config.observation_size())
     throw ConfigError("the PPO model reads " + std::to_string(model.policy.inputs()) +
-                      " inputs but the environment has " + std::to_string(config.n_lidar_beams) +
-                      " LiDAR beams (n_lidar_beams)");
-  if (model.policy.outputs() != config.nb_actions)
+                      " inputs but the environment has " +
+                      std::to_string(config.observation_size()) +
+                      (config.is_forest() ? " LiDAR beams (n_lidar_beams)" : " beams (n_beams)"));
+  if (model.policy.outputs() != config.nb_actions())
     throw ConfigError("the PPO model has " + std::to_string(model.policy.outputs()) +
-                      " actions but the environment has " + std::to_string(config.nb_actions) +
+                      " actions but the environment has " + std::to_string(config.nb_actions()) +
                       " (nb_actions)");
   EpisodeTrace t;
   t.policy = TracePolicy::kPpo;
   t.agent_hash = ppo_model_hash(model);
   t.config = config;
   t.seed = seed;
-  t.observation_size = static_cast<std::uint32_t>(config.n_lidar_beams);
-  t.action_count = static_cast<std::uint32_t>(config.nb_actions);
-  const std::size_t max_steps = static_cast<std::size_t>(std::max(config.max_steps, 1));
+  t.observation_size = static_cast<std::uint32_t>(config.observation_size());
+  t.action_count = static_cast<std::uint32_t>(config.nb_actions());
+  const std::size_t max_steps = static_cast<std::size_t>(std::max(config.max_steps(), 1));
   t.steps.reserve(max_steps);
   const std::uint32_t n = t.observation_size;
   PpoPolicyProbe policy(model);
-  forest::ForestEnv env(config);
+  const std::unique_ptr<env::Episode> episode = env::make_episode(config);
+  env::Episode& env = *episode;
   env.reset(seed);
   double ppo_return = 0;
   while (!env.done()) {
     t.observations.insert(t.observations.end(), env.observation(), env.observation() + n);
-    t.distances.insert(t.distances.end(), env.lidar_distances(), env.lidar_distances() + n);
+    t.distances.insert(t.distances.end(), env.readings(), env.readings() + n);
     TraceStep& s = t.steps.emplace_back();
     s.step = static_cast<std::uint32_t>(env.steps());
     record_uav_state(s, env);
@@ -49,7 +50,7 @@ EpisodeTrace trace_ppo_episode(const ppo::PpoModel& model, const forest::ForestC
     env.step(action);
     s.action_id = action;
     s.action_vertex = static_cast<std::uint32_t>(action);
-    s.action_label = forest::action_label(config, action);
+    s.action_label = config.action_label(action);
     ppo_return += env.last_ppo_reward();
     s.tpg_score = env.tpg_score();
     s.ppo_reward = env.last_ppo_reward();

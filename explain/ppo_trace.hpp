@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "core/forest/config.hpp"
+#include "core/env/env_config.hpp"
 #include "core/ppo/model.hpp"
 #include "explain/trace.hpp"
 
@@ -16,7 +16,7 @@ std::string ppo_model_hash(const ppo::PpoModel& model);
 
 // Plays the episode of `seed` with the model's greedy (argmax) policy and records every step.
 // Throws tpgx::ConfigError when the model does not fit the environment (inputs, actions).
-EpisodeTrace trace_ppo_episode(const ppo::PpoModel& model, const forest::ForestConfig& config,
+EpisodeTrace trace_ppo_episode(const ppo::PpoModel& model, const env::EnvConfig& config,
                                std::uint64_t seed);
 
 }  // namespace tpgx::explain

@@ -4,7 +4,7 @@
 #include <set>
 #include <sstream>
 
-#include "core/forest/env.hpp"
+#include "core/env/episode.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/compiled_agent.hpp"
 #include "core/tpg/decision.hpp"
@@ -208,12 +208,13 @@ PruneResult prune_exact(const Agent& agent) {
 
 Verification verify_same_decisions(const Agent& original, std::uint32_t original_root,
                                    const Agent& pruned, std::uint32_t pruned_root,
-                                   const forest::ForestConfig& config, SeedRange verify) {
+                                   const env::EnvConfig& config, SeedRange verify) {
   const tpg::CompiledAgent a = tpg::compile_agent(original), b = tpg::compile_agent(pruned);
   tpg::DecisionState sa(a), sb(b);
   Verification v;
   v.seeds = verify;
-  forest::ForestEnv env(config);
+  const std::unique_ptr<env::Episode> episode = env::make_episode(config);
+  env::Episode& env = *episode;
   for (std::uint64_t seed = verify.first; seed <= verify.last; ++seed) {
     env.reset(seed);
     ++v.episodes;
@@ -241,7 +242,7 @@ Verification verify_same_decisions(const Agent& original, std::uint32_t original
   return v;
 }
 
-PruneResult prune_verified(const Agent& agent, const forest::ForestConfig& config, SeedRange corpus,
+PruneResult prune_verified(const Agent& agent, const env::EnvConfig& config, SeedRange corpus,
                            SeedRange verify, std::uint32_t root) {
   if (root >= agent.roots.size())
     throw ConfigError("--root: " + std::to_string(root) + " does not exist (the agent has " +
@@ -270,7 +271,7 @@ PruneResult prune_verified(const Agent& agent, const forest::ForestConfig& confi
                     {{"corpus_seeds", {corpus.first, corpus.last}},
                      {"verify_seeds", {verify.first, verify.last}},
                      {"verified_identical", !r.verification->divergence.has_value()},
-                     {"environment", forest::forest_config_to_json(config)}});
+                     {"environment", env::env_config_to_json(config)}});
   return r;
 }
 

@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/forest/config.hpp"
+#include "core/env/env_config.hpp"
 #include "core/tpg/agent.hpp"
 #include "explain/stats.hpp"
 
@@ -55,12 +55,12 @@ struct PruneResult {
 // Tier exact only.
 PruneResult prune_exact(const tpg::Agent& agent);
 // Tier exact, then never-winning edges of root `root` on the corpus, then verification.
-PruneResult prune_verified(const tpg::Agent& agent, const forest::ForestConfig& config,
-                           SeedRange corpus, SeedRange verify, std::uint32_t root = 0);
+PruneResult prune_verified(const tpg::Agent& agent, const env::EnvConfig& config, SeedRange corpus,
+                           SeedRange verify, std::uint32_t root = 0);
 // Replays `verify` with both agents side by side (the original drives the episode).
 Verification verify_same_decisions(const tpg::Agent& original, std::uint32_t original_root,
                                    const tpg::Agent& pruned, std::uint32_t pruned_root,
-                                   const forest::ForestConfig& config, SeedRange verify);
+                                   const env::EnvConfig& config, SeedRange verify);
 
 nlohmann::ordered_json prune_report_json(const PruneResult& result, const std::string& source_hash);
 std::string prune_report_text(const PruneResult& result);

@@ -55,7 +55,7 @@ void DecisionCertifier::beam_box(std::size_t step, std::uint16_t beam, double ra
     return;
   }
   // Rounded outward at every operation, so the box holds every reading within radius metres.
-  const double delta = std::nextafter(radius / trace_.config.lidar_range, kInf);
+  const double delta = std::nextafter(radius / trace_.config.reading_range(), kInf);
   lo = std::max(0.0, std::nextafter(o - delta, -kInf));
   hi = std::min(1.0, std::nextafter(o + delta, kInf));
 }
@@ -111,13 +111,13 @@ CertifiedRadius DecisionCertifier::certify(std::size_t step) {
     c.limited = true;
     return c;
   }
-  if (test(trace_.config.lidar_range)) {
+  if (test(trace_.config.reading_range())) {
     c.radius = kInf;  // every reading in [0, range]: any perturbation, once clipped
     return c;
   }
   // Positive doubles are ordered as their bit patterns: bisect those, so the search ends at
   // adjacent doubles (provable at lo, not at hi) in at most 64 evaluations.
-  std::uint64_t lo = 0, hi = std::bit_cast<std::uint64_t>(trace_.config.lidar_range);
+  std::uint64_t lo = 0, hi = std::bit_cast<std::uint64_t>(trace_.config.reading_range());
   std::uint32_t team = c.limiting_team, edge = c.limiting_edge;
   while (hi - lo > 1) {
     const std::uint64_t mid = lo + (hi - lo) / 2;
@@ -173,7 +173,7 @@ ojson robustness_to_json(const EpisodeTrace& trace, const RobustnessSummary& s) 
   j["seed"] = trace.seed;
   j["root"] = trace.root;
   j["steps_taken"] = trace.steps.size();
-  j["lidar_range"] = json_double<ojson>(trace.config.lidar_range);
+  j["lidar_range"] = json_double<ojson>(trace.config.reading_range());
   j["statement"] = kCertifiedRadiusStatement;
   j["radius"] = distribution_to_json(s.radius);
   ojson least = ojson::array();

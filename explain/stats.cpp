@@ -26,7 +26,7 @@ class StatsRecorder : public NullRecorder {
   StatsRecorder(const tpg::CompiledAgent& agent, UsageStats& stats)
       : agent_(agent), stats_(stats) {}
 
-  void before_decision(const forest::ForestEnv& /*env*/) { smallest_margin_ = kInf; }
+  void before_decision(const env::Episode& /*env*/) { smallest_margin_ = kInf; }
   void on_team(std::uint32_t team) {
     ++stats_.team_visits[team];
     top_ = TopTwoBids{};
@@ -45,7 +45,7 @@ class StatsRecorder : public NullRecorder {
     visit_margins.push_back(margin);
     smallest_margin_ = std::min(smallest_margin_, margin);
   }
-  void after_step(const forest::ForestEnv& /*env*/, const tpg::Decision& decision) {
+  void after_step(const env::Episode& /*env*/, const tpg::Decision& decision) {
     ++stats_.decisions;
     if (stats_.path_length_histogram.size() <= decision.path_length)
       stats_.path_length_histogram.resize(decision.path_length + 1, 0);
@@ -161,8 +161,8 @@ std::vector<std::uint32_t> UsageStats::never_executed_programs(const tpg::Agent&
   return out;
 }
 
-UsageStats collect_stats(const tpg::Agent& agent, const forest::ForestConfig& config,
-                         SeedRange seeds, std::uint32_t root) {
+UsageStats collect_stats(const tpg::Agent& agent, const env::EnvConfig& config, SeedRange seeds,
+                         std::uint32_t root) {
   check_agent_fits(agent, config);
   UsageStats s;
   s.agent_hash = tpg::agent_hash(agent);
@@ -182,16 +182,16 @@ UsageStats collect_stats(const tpg::Agent& agent, const forest::ForestConfig& co
   s.beam_reads_by_execution.assign(agent.observation_size, 0);
   s.beam_reads_by_win.assign(agent.observation_size, 0);
 
-  forest::ForestEnv env(config);
   tpg::DecisionState state(compiled);
   StatsRecorder recorder(compiled, s);
-  for (std::uint64_t seed = seeds.first;; ++seed) {
-    const forest::Outcome outcome =
-        play_episode(compiled, state, env, seed, s.root_vertex, recorder);
-    ++s.outcomes[static_cast<std::size_t>(outcome)];
-    ++s.episodes;
-    if (seed == seeds.last) break;
-  }
+  env::with_episode(config, [&](auto& env) {
+    for (std::uint64_t seed = seeds.first;; ++seed) {
+      const Outcome outcome = play_episode(compiled, state, env, seed, s.root_vertex, recorder);
+      ++s.outcomes[static_cast<std::size_t>(outcome)];
+      ++s.episodes;
+      if (seed == seeds.last) break;
+    }
+  });
   s.visit_margin = summarise(std::move(recorder.visit_margins));
   s.decision_margin = summarise(std::move(recorder.decision_margins));
   return s;
@@ -199,7 +199,7 @@ UsageStats collect_stats(const tpg::Agent& agent, const forest::ForestConfig& co
 
 nlohmann::ordered_json stats_to_json(const tpg::Agent& agent, const UsageStats& s) {
   ojson j = document_header(kStatsFormatName, kStatsFormatVersion, s.agent_hash);
-  j["env"] = ojson(forest::forest_config_to_json(s.config));
+  j["env"] = ojson(env::env_config_to_json(s.config));
   j["root"] = s.root;
   j["root_vertex"] = vertex_name(s.root_vertex);
   j["seeds"] = ojson{{"first", s.seeds.first}, {"last", s.seeds.last}};

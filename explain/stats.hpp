@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "core/forest/config.hpp"
+#include "core/env/env_config.hpp"
 #include "core/tpg/agent.hpp"
 #include "core/util/seed_range.hpp"
 #include "explain/graph_structure.hpp"
@@ -37,12 +37,12 @@ nlohmann::ordered_json distribution_to_json(const Distribution& d);
 
 struct UsageStats {
   std::string agent_hash;
-  forest::ForestConfig config;
+  env::EnvConfig config;
   SeedRange seeds;
   std::uint32_t root = 0;
   tpg::VertexRef root_vertex;
   std::uint64_t episodes = 0, decisions = 0;
-  std::array<std::uint64_t, 4> outcomes{};  // indexed by forest::Outcome
+  std::array<std::uint64_t, 4> outcomes{};  // indexed by Outcome
 
   std::vector<std::uint64_t> team_visits;         // per team
   std::vector<std::uint64_t> edge_wins;           // per edge, teams in order, edges in team order
@@ -66,8 +66,8 @@ struct UsageStats {
 
 // Plays seeds.first..seeds.last from root index `root` and counts. Deterministic.
 // Throws tpgx::ConfigError when the agent does not fit the environment or the root is unknown.
-UsageStats collect_stats(const tpg::Agent& agent, const forest::ForestConfig& config,
-                         SeedRange seeds, std::uint32_t root = 0);
+UsageStats collect_stats(const tpg::Agent& agent, const env::EnvConfig& config, SeedRange seeds,
+                         std::uint32_t root = 0);
 
 inline constexpr const char* kStatsFormatName = "tpg-explain-stats";
 inline constexpr int kStatsFormatVersion = 1;

@@ -17,11 +17,10 @@ class TraceRecorder {
                 const std::vector<std::string>& labels, std::size_t max_steps)
       : trace_(trace), agent_(agent), labels_(labels), max_steps_(max_steps) {}
 
-  void before_decision(const forest::ForestEnv& env) {
+  void before_decision(const env::Episode& env) {
     TraceStep& s = begin_step(env.observation(), static_cast<std::uint32_t>(env.steps()));
     const std::uint32_t n = trace_.observation_size;
-    trace_.distances.insert(trace_.distances.end(), env.lidar_distances(),
-                            env.lidar_distances() + n);
+    trace_.distances.insert(trace_.distances.end(), env.readings(), env.readings() + n);
     record_uav_state(s, env);
   }
 
@@ -73,7 +72,7 @@ class TraceRecorder {
     visit.margin = top.margin();
   }
 
-  void after_step(const forest::ForestEnv& env, const tpg::Decision& decision) {
+  void after_step(const env::Episode& env, const tpg::Decision& decision) {
     end_decision(decision);
     TraceStep& s = trace_.steps.back();
     ppo_return_ += env.last_ppo_reward();
@@ -107,21 +106,23 @@ class TraceRecorder {
 
 }  // namespace
 
-void record_uav_state(TraceStep& step, const forest::ForestEnv& env) {
-  step.time = env.time();
-  step.x = env.x();
-  step.y = env.y();
-  step.vx = env.vx();
-  step.vy = env.vy();
+void record_uav_state(TraceStep& step, const env::Episode& env) {
+  const env::EpisodeState state = env.state();
+  step.time = state.time;
+  step.x = state.x;
+  step.y = state.y;
+  step.vx = state.vx;
+  step.vy = state.vy;
 }
 
-void record_episode_end(EpisodeTrace& trace, const forest::ForestEnv& env, double ppo_return) {
+void record_episode_end(EpisodeTrace& trace, const env::Episode& env, double ppo_return) {
+  const env::EpisodeState state = env.state();
   trace.outcome = env.outcome();
-  trace.final_time = env.time();
-  trace.final_x = env.x();
-  trace.final_y = env.y();
-  trace.final_vx = env.vx();
-  trace.final_vy = env.vy();
+  trace.final_time = state.time;
+  trace.final_x = state.x;
+  trace.final_y = state.y;
+  trace.final_vx = state.vx;
+  trace.final_vy = state.vy;
   trace.tpg_score = env.tpg_score();
   trace.ppo_return = ppo_return;
 }
@@ -141,7 +142,7 @@ std::string trace_action_label(const tpg::Agent& agent, const EpisodeTrace& trac
   return agent.actions.at(vertex).label;
 }
 
-EpisodeTrace trace_episode(const tpg::Agent& agent, const forest::ForestConfig& config,
+EpisodeTrace trace_episode(const tpg::Agent& agent, const env::EnvConfig& config,
                            std::uint64_t seed, std::uint32_t root) {
   (void)root_vertex(agent, root);  // before hashing and compiling
   return trace_episode(agent, tpg::compile_agent(agent), tpg::agent_hash(agent), config, seed,
@@ -149,7 +150,7 @@ EpisodeTrace trace_episode(const tpg::Agent& agent, const forest::ForestConfig& 
 }
 
 EpisodeTrace trace_episode(const tpg::Agent& agent, const tpg::CompiledAgent& compiled,
-                           const std::string& agent_hash, const forest::ForestConfig& config,
+                           const std::string& agent_hash, const env::EnvConfig& config,
                            std::uint64_t seed, std::uint32_t root) {
   EpisodeTrace trace;
   trace_episode_into(trace, agent, compiled, agent_hash, config, seed, root);
@@ -168,7 +169,9 @@ EpisodeTrace trace_observations(const tpg::Agent& agent, const ObservationTable&
   trace.root = root;
   trace.root_vertex = root_vertex(agent, root);
   trace.observation_size = static_cast<std::uint32_t>(agent.observation_size);
-  trace.config.n_lidar_beams = agent.observation_size;  // unused, but kept consistent
+  forest::ForestConfig unused;  // no environment, but kept consistent
+  unused.n_lidar_beams = agent.observation_size;
+  trace.config = unused;
   const tpg::CompiledAgent compiled = tpg::compile_agent(agent);
   std::vector<std::string> labels;
   for (const tpg::ActionVertex& a : agent.actions) labels.push_back(a.label);
@@ -185,15 +188,14 @@ EpisodeTrace trace_observations(const tpg::Agent& agent, const ObservationTable&
 
 void trace_episode_into(EpisodeTrace& trace, const tpg::Agent& agent,
                         const tpg::CompiledAgent& compiled, const std::string& agent_hash,
-                        const forest::ForestConfig& config, std::uint64_t seed,
-                        std::uint32_t root) {
+                        const env::EnvConfig& config, std::uint64_t seed, std::uint32_t root) {
   check_agent_fits(agent, config);
   trace.agent_hash = agent_hash;
   trace.config = config;
   trace.seed = seed;
   trace.root = root;
   trace.root_vertex = root_vertex(agent, root);
-  trace.observation_size = static_cast<std::uint32_t>(config.n_lidar_beams);
+  trace.observation_size = static_cast<std::uint32_t>(config.observation_size());
   trace.steps.clear();
   trace.observations.clear();
   trace.distances.clear();
@@ -201,7 +203,7 @@ void trace_episode_into(EpisodeTrace& trace, const tpg::Agent& agent,
   trace.bids.clear();
   trace.runs.clear();
   trace.reads.clear();
-  const std::size_t max_steps = static_cast<std::size_t>(std::max(config.max_steps, 1));
+  const std::size_t max_steps = static_cast<std::size_t>(std::max(config.max_steps(), 1));
   trace.steps.reserve(max_steps);
   trace.observations.reserve(max_steps * trace.observation_size);
   trace.distances.reserve(max_steps * trace.observation_size);
@@ -209,11 +211,12 @@ void trace_episode_into(EpisodeTrace& trace, const tpg::Agent& agent,
   std::vector<std::string> labels;
   for (std::uint32_t v = 0; v < agent.actions.size(); ++v)
     labels.push_back(action_vertex_label(agent, config, v));
-  forest::ForestEnv env(config);
   tpg::DecisionState state(compiled);
   TraceRecorder recorder(trace, compiled, labels, max_steps);
-  trace.outcome = play_episode(compiled, state, env, seed, trace.root_vertex, recorder);
-  record_episode_end(trace, env, trace.steps.empty() ? 0.0 : trace.steps.back().ppo_return);
+  env::with_episode(config, [&](auto& env) {
+    trace.outcome = play_episode(compiled, state, env, seed, trace.root_vertex, recorder);
+    record_episode_end(trace, env, trace.steps.empty() ? 0.0 : trace.steps.back().ppo_return);
+  });
 }
 
 }  // namespace tpgx::explain

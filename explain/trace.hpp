@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/forest/config.hpp"
-#include "core/forest/env.hpp"
+#include "core/env/env_config.hpp"
+#include "core/env/episode.hpp"
 #include "core/tpg/agent.hpp"
 #include "core/tpg/compiled_agent.hpp"
 #include "core/util/csv.hpp"
@@ -55,10 +55,10 @@ struct TraceStep {
   int action_id = 0;
   std::uint32_t action_vertex = 0;
   std::string action_label;
-  double tpg_score = 0;   // the episode's TPG score after the action
-  double ppo_reward = 0;  // the PPO reward of this step
-  double ppo_return = 0;  // the sum of PPO rewards up to and including this step
-  forest::Outcome outcome = forest::Outcome::Running;  // after the action
+  double tpg_score = 0;                // the episode's TPG score after the action
+  double ppo_reward = 0;               // the PPO reward of this step
+  double ppo_return = 0;               // the sum of PPO rewards up to and including this step
+  Outcome outcome = Outcome::Running;  // after the action
 };
 
 // Who acted: a TPG agent (paths, bids, programs) or a PPO model (logits; no path).
@@ -67,11 +67,11 @@ enum class TracePolicy : std::uint8_t { kTpg, kPpo };
 struct EpisodeTrace {
   TracePolicy policy = TracePolicy::kTpg;
   std::string agent_hash;  // tpg::agent_hash of the agent that acted (PPO: ppo_model_hash)
-  forest::ForestConfig config;
+  env::EnvConfig config;   // the environment (a forest or a corridor: core/env)
   std::uint64_t seed = 0;
   std::uint32_t root = 0;  // index into the agent's roots
   tpg::VertexRef root_vertex;
-  std::uint32_t observation_size = 0;  // == config.n_lidar_beams
+  std::uint32_t observation_size = 0;  // == config.observation_size()
   // false: decisions on recorded observations of any environment (observation_trace.hpp), with
   // no simulator behind them: no state, distances, rewards or outcome, and `config` unused.
   bool has_environment = true;
@@ -86,7 +86,7 @@ struct EpisodeTrace {
   std::uint32_t action_count = 0;  // PPO: logits per step (the policy's outputs)
   std::vector<float> logits;       // PPO: steps x action_count, the float32 logits it acted on
 
-  forest::Outcome outcome = forest::Outcome::Running;
+  Outcome outcome = Outcome::Running;
   double final_time = 0, final_x = 0, final_y = 0, final_vx = 0, final_vy = 0;
   double tpg_score = 0, ppo_return = 0;
 
@@ -120,18 +120,18 @@ struct EpisodeTrace {
 std::string trace_action_label(const tpg::Agent& agent, const EpisodeTrace& trace,
                                std::uint32_t vertex);
 
-// What every recorder (TPG, PPO) writes from the simulator: the UAV state of a step before its
-// decision, and the episode's end (outcome, final state, scores).
-void record_uav_state(TraceStep& step, const forest::ForestEnv& env);
-void record_episode_end(EpisodeTrace& trace, const forest::ForestEnv& env, double ppo_return);
+// What every recorder (TPG, PPO) writes from the simulator: the agent's state of a step before
+// its decision, and the episode's end (outcome, final state, scores).
+void record_uav_state(TraceStep& step, const env::Episode& env);
+void record_episode_end(EpisodeTrace& trace, const env::Episode& env, double ppo_return);
 
 // Plays the episode of `seed` from root index `root` and records every decision. Throws
 // tpgx::ConfigError when the agent does not fit the environment or the root does not exist.
-EpisodeTrace trace_episode(const tpg::Agent& agent, const forest::ForestConfig& config,
+EpisodeTrace trace_episode(const tpg::Agent& agent, const env::EnvConfig& config,
                            std::uint64_t seed, std::uint32_t root = 0);
 // The same with the agent's hash and compiled form given (benchmarks, repeated traces).
 EpisodeTrace trace_episode(const tpg::Agent& agent, const tpg::CompiledAgent& compiled,
-                           const std::string& agent_hash, const forest::ForestConfig& config,
+                           const std::string& agent_hash, const env::EnvConfig& config,
                            std::uint64_t seed, std::uint32_t root);
 // The decisions of root index `root` on every row of `table` (recorded observations of any
 // environment: the row width must be the agent's observation size), as a trace without an
@@ -143,6 +143,6 @@ EpisodeTrace trace_observations(const tpg::Agent& agent, const ObservationTable&
 // repeated traces (one EpisodeTrace reused, as a MuJoCo mjData is) allocate nothing once warm.
 void trace_episode_into(EpisodeTrace& trace, const tpg::Agent& agent,
                         const tpg::CompiledAgent& compiled, const std::string& agent_hash,
-                        const forest::ForestConfig& config, std::uint64_t seed, std::uint32_t root);
+                        const env::EnvConfig& config, std::uint64_t seed, std::uint32_t root);
 
 }  // namespace tpgx::explain

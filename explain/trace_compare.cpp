@@ -35,10 +35,8 @@ class Comparer {
  private:
   static std::string text(const std::string& s) { return "\"" + s + "\""; }
   static std::string text(tpg::VertexRef v) { return vertex_name(v); }
-  static std::string text(forest::Outcome o) { return forest::outcome_name(o); }
-  static std::string text(const forest::ForestConfig& c) {
-    return forest::forest_config_to_json(c).dump();
-  }
+  static std::string text(Outcome o) { return outcome_name(o); }
+  static std::string text(const env::EnvConfig& c) { return env::env_config_to_json(c).dump(); }
   template <class T>
   static std::string text(const T& v) {
     return std::to_string(v);

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "core/env/env_config.hpp"
 #include "core/forest/config.hpp"
 #include "core/util/atomic_file.hpp"
 #include "core/util/json_config.hpp"
@@ -82,7 +83,7 @@ ojson step_json(const EpisodeTrace& t, std::size_t i) {
 ojson header_json(const EpisodeTrace& t) {
   ojson j = document_header(kTraceFormatName, kTraceFormatVersion, t.agent_hash);
   j["policy"] = t.policy == TracePolicy::kPpo ? "ppo" : "tpg";
-  j["env"] = ojson(forest::forest_config_to_json(t.config));
+  j["env"] = ojson(env::env_config_to_json(t.config));
   j["seed"] = t.seed;
   if (t.policy == TracePolicy::kTpg) {
     j["root"] = t.root;
@@ -136,11 +137,18 @@ TraceStep& read_step_state(const JsonReader& r, EpisodeTrace& t) {
   s.vx = r["vx"].number();
   s.vy = r["vy"].number();
   // Before every decision the UAV is inside the area (leaving it ends the episode).
-  const forest::ForestConfig& c = t.config;
-  if (t.has_environment && !(s.x >= c.x_lim.min && s.x <= c.x_lim.max))
-    r["x"].fail("the UAV is outside env.x_lim before a decision");
-  if (t.has_environment && !(s.y >= c.y_lim.min && s.y <= c.y_lim.max))
-    r["y"].fail("the UAV is outside env.y_lim before a decision");
+  if (!t.has_environment) return s;
+  if (const forest::ForestConfig* c = t.config.forest()) {
+    if (!(s.x >= c->x_lim.min && s.x <= c->x_lim.max))
+      r["x"].fail("the UAV is outside env.x_lim before a decision");
+    if (!(s.y >= c->y_lim.min && s.y <= c->y_lim.max))
+      r["y"].fail("the UAV is outside env.y_lim before a decision");
+  } else if (const corridor::CorridorConfig* c = t.config.corridor()) {
+    if (!(std::abs(s.x) <= c->width / 2))
+      r["x"].fail("the agent is outside the corridor (|x| > env.width / 2) before a decision");
+    if (!(s.y >= 0 && s.y <= c->length))
+      r["y"].fail("the agent is outside [0, env.length] before a decision");
+  }
   return s;
 }
 
@@ -209,7 +217,7 @@ void read_step_v1(const JsonReader& r, EpisodeTrace& t) {
     }
     t.runs.push_back(pr);
   }
-  s.action_id = static_cast<int>(r["action"].integer(0, t.config.nb_actions - 1));
+  s.action_id = static_cast<int>(r["action"].integer(0, t.config.nb_actions() - 1));
   s.action_vertex = u32(r["action_vertex"]);
   read_step_result(r, s);
 }
@@ -245,10 +253,10 @@ void read_step_v2(const JsonReader& r, EpisodeTrace& t) {
   read_doubles(r["distances"], t.observation_size, t.distances);
   // The environment's observation is exactly this division (core/forest/env.cpp).
   for (std::size_t k = first; k < t.distances.size(); ++k)
-    t.observations.push_back(t.distances[k] / t.config.lidar_range);
+    t.observations.push_back(t.distances[k] / t.config.reading_range());
   s.first_visit = static_cast<std::uint32_t>(t.visits.size());
   s.first_run = static_cast<std::uint32_t>(t.runs.size());
-  s.action_id = static_cast<int>(r["action"].integer(0, t.config.nb_actions - 1));
+  s.action_id = static_cast<int>(r["action"].integer(0, t.config.nb_actions() - 1));
   if (ppo) {
     const JsonReader logits = r["logits"];
     logits.array_size(t.action_count);
@@ -386,14 +394,14 @@ EpisodeTrace trace_from_json(const nlohmann::json& doc, const std::string& origi
       (t.agent_hash.size() != 64 ||
        t.agent_hash.find_first_not_of("0123456789abcdef") != std::string::npos))
     r["agent_hash"].fail("expected 64 lowercase hex digits (an agent's SHA-256)");
-  t.config = forest::forest_config_from_json(r["env"].json(), origin + " (field 'env')");
+  t.config = env::env_config_from_json(r["env"].json(), origin + " (field 'env')");
   t.seed = r["seed"].uint64();
   if (ppo) {
     if (r.has("root") || r.has("root_vertex"))
       r[r.has("root") ? "root" : "root_vertex"].fail("a PPO trace has no root");
     t.action_count = static_cast<std::uint32_t>(r["action_count"].integer(1, 65535));
-    if (t.action_count != static_cast<std::uint32_t>(t.config.nb_actions))
-      r["action_count"].fail("must equal env.nb_actions (" + std::to_string(t.config.nb_actions) +
+    if (t.action_count != static_cast<std::uint32_t>(t.config.nb_actions()))
+      r["action_count"].fail("must equal env.nb_actions (" + std::to_string(t.config.nb_actions()) +
                              ")");
   } else {
     if (r.has("action_count")) r["action_count"].fail("only a PPO trace has action_count");
@@ -401,9 +409,10 @@ EpisodeTrace trace_from_json(const nlohmann::json& doc, const std::string& origi
     t.root_vertex = parse_vertex(r["root_vertex"]);
   }
   t.observation_size = static_cast<std::uint32_t>(r["observation_size"].integer(1, 65535));
-  if (t.observation_size != static_cast<std::uint32_t>(t.config.n_lidar_beams))
-    r["observation_size"].fail("must equal env.n_lidar_beams (" +
-                               std::to_string(t.config.n_lidar_beams) + ")");
+  if (t.observation_size != static_cast<std::uint32_t>(t.config.observation_size()))
+    r["observation_size"].fail(std::string("must equal env.") +
+                               (t.config.is_forest() ? "n_lidar_beams" : "n_beams") + " (" +
+                               std::to_string(t.config.observation_size()) + ")");
   t.outcome = parse_outcome(r["outcome"]);
   const JsonReader final_state = r["final"];
   static const char* const kFinalKeys[] = {"time", "x", "y", "vx", "vy", nullptr};

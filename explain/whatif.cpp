@@ -76,7 +76,7 @@ RolloutAgent rollout_agent(const tpg::Agent& agent, const EpisodeTrace& trace, b
 Recorded replay_recorded(const RolloutAgent& agent, const EpisodeTrace& trace) {
   if (trace.steps.empty()) throw ConfigError("the trace has no step");
   Recorded r;
-  forest::ForestEnv env(trace.config);
+  forest::ForestEnv env(trace.config.require_forest("whatif"));
   env.reset(trace.seed);
   tpg::DecisionState state(agent.compiled);
   for (std::size_t j = 0; j < trace.steps.size(); ++j) {
@@ -115,10 +115,10 @@ class Roller {
         recorded_(recorded),
         options_(options),
         seed_(trace.seed),
-        nb_actions_(trace.config.nb_actions),
+        nb_actions_(trace.config.nb_actions()),
         state_(agent.compiled),
-        cursor_(trace.config),
-        alt_(trace.config) {
+        cursor_(trace.config.require_forest("whatif")),
+        alt_(*trace.config.forest()) {
     cursor_.reset(seed_);
   }
 
@@ -363,7 +363,7 @@ ojson whatif_to_json(const EpisodeTrace& trace, const WhatifResult& r) {
   j["seed"] = r.seed;
   j["root"] = r.root;
   j["hold"] = r.hold;
-  j["actions"] = trace.config.nb_actions;
+  j["actions"] = trace.config.nb_actions();
   j["first_step"] = r.first_step;
   j["last_step"] = r.last_step;
   j["recorded"] = outcome_json(r.recorded);
@@ -379,7 +379,7 @@ ojson whatif_to_json(const EpisodeTrace& trace, const WhatifResult& r) {
               {"last_rescue_step", p.has_rescue ? ojson(p.last_rescue_step) : ojson(nullptr)},
               {"rescue_action", p.has_rescue ? ojson(p.rescue_action) : ojson(nullptr)}};
     if (p.has_rescue) {
-      pnr["rescue_action_label"] = forest::action_label(trace.config, p.rescue_action);
+      pnr["rescue_action_label"] = trace.config.action_label(p.rescue_action);
       const StepWhatif& s = r.steps[p.last_rescue_step - r.first_step];
       pnr["rescue_outcome"] =
           outcome_json(s.alternatives[static_cast<std::size_t>(p.rescue_action)]);
@@ -398,7 +398,7 @@ ojson whatif_to_json(const EpisodeTrace& trace, const WhatifResult& r) {
                  {"agent_action_label", trace.steps[s.step].action_label},
                  {"agent_outcome", outcome_json(own)},
                  {"best_action", s.best_action},
-                 {"best_action_label", forest::action_label(trace.config, s.best_action)},
+                 {"best_action_label", trace.config.action_label(s.best_action)},
                  {"best_outcome", outcome_json(best)},
                  {"agent_among_best", s.agent_among_best},
                  {"regret", json_double<ojson>(s.regret)}};

@@ -203,7 +203,7 @@ std::vector<std::size_t> explained_steps(std::size_t steps, const std::vector<st
   return {chosen.begin(), chosen.end()};
 }
 
-ReportFiles build_report(const tpg::Agent& agent, const forest::ForestConfig& config,
+ReportFiles build_report(const tpg::Agent& agent, const env::EnvConfig& config,
                          const ReportOptions& o) {
   const explain::EpisodeTrace trace = explain::trace_episode(agent, config, o.seed, o.root);
   const SeedRange seeds = o.stats_seeds.value_or(SeedRange{o.seed, o.seed});
@@ -217,8 +217,12 @@ ReportFiles build_report(const tpg::Agent& agent, const forest::ForestConfig& co
   if (o.robustness) robustness = explain::certify_episode(agent, trace);
   std::optional<explain::WhatifResult> whatif;
   const bool collision = trace.outcome == forest::Outcome::Collision;
+  // What-if rollouts and the trajectory picture are the forest's own (the environment seam's
+  // drawing side, docs/architecture.md): another environment's report leaves them out.
+  const bool forest = config.is_forest();
+  if (o.whatif == ReportOptions::Whatif::kOn) (void)config.require_forest("report --whatif on");
   if (o.whatif == ReportOptions::Whatif::kOn ||
-      (o.whatif == ReportOptions::Whatif::kAuto && collision)) {
+      (o.whatif == ReportOptions::Whatif::kAuto && collision && forest)) {
     explain::WhatifOptions w;
     w.hold = o.whatif_hold;
     w.threads = o.threads;
@@ -233,8 +237,16 @@ ReportFiles build_report(const tpg::Agent& agent, const forest::ForestConfig& co
   ReportFiles out;
   out.steps = trace.steps.size();
   out.explained_steps = parts.explanations.size();
-  auto [png, view] = trajectory_png(trace);
-  parts.image.emplace(kImageFile, view);
+  std::optional<std::string> png;
+  if (forest) {
+    auto [image, view] = trajectory_png(trace);
+    parts.image.emplace(kImageFile, view);
+    png = std::move(image);
+  } else {
+    parts.notes.push_back(std::string("A ") + env::kind_name(config.kind()) +
+                          " episode: the trajectory picture, the LiDAR fan and the what-if "
+                          "rollouts are the drone forest's and are left out.");
+  }
   add_graphs(agent, o.root, trace, usage_of(agent, stats), parts, out);
   const bool episode_only = seeds.first == o.seed && seeds.last == o.seed &&
                             parts.explanations.size() == trace.steps.size();
@@ -253,13 +265,14 @@ ReportFiles build_report(const tpg::Agent& agent, const forest::ForestConfig& co
                    explained_steps(trace.steps.size(), fragile, o.ppo_shapley_steps), true);
     parts.ppo = &*ppo;
   }
-  out.files.emplace_back(kImageFile, std::move(png));
+  if (png) out.files.emplace_back(kImageFile, std::move(*png));
   return finish(parts, std::move(out));
 }
 
-ReportFiles build_ppo_report(const ppo::PpoModel& model, const forest::ForestConfig& config,
+ReportFiles build_ppo_report(const ppo::PpoModel& model, const env::EnvConfig& config,
                              const ReportOptions& o) {
-  const explain::EpisodeTrace trace = explain::trace_ppo_episode(model, config, o.seed);
+  const explain::EpisodeTrace trace =
+      explain::trace_ppo_episode(model, config.require_forest("a PPO report"), o.seed);
   ReportParts parts(trace);
   parts.agent_origin = o.agent_origin;
   parts.notes.push_back(
@@ -330,7 +343,7 @@ void check_report_directory(const std::filesystem::path& dir) {
   }
 }
 
-ReportFiles write_report(const tpg::Agent& agent, const forest::ForestConfig& config,
+ReportFiles write_report(const tpg::Agent& agent, const env::EnvConfig& config,
                          const ReportOptions& options, const std::filesystem::path& dir) {
   if (!options.replace_foreign) check_report_directory(dir);
   ReportFiles report = build_report(agent, config, options);

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/env/env_config.hpp"
 #include "core/forest/config.hpp"
 #include "core/ppo/model.hpp"
 #include "core/tpg/agent.hpp"
@@ -55,14 +56,15 @@ struct ReportFiles {
 };
 
 // Plays and traces the episode, collects the statistics, explains the chosen steps, draws the
-// graph and the trajectory, and builds the page. Throws tpgx::ConfigError when the agent does
-// not fit the environment or the root does not exist, std::runtime_error when drawing fails.
-ReportFiles build_report(const tpg::Agent& agent, const forest::ForestConfig& config,
+// graph and (in a drone forest) the trajectory, and builds the page. Throws tpgx::ConfigError when
+// the agent does not fit the environment or the root does not exist, std::runtime_error when
+// drawing fails.
+ReportFiles build_report(const tpg::Agent& agent, const env::EnvConfig& config,
                          const ReportOptions& options);
 
 // The report of a PPO model's episode (no graph: a network has no teams): its actions, logit
 // margins, Integrated Gradients at every step and Shapley values at `ppo_shapley_steps` steps.
-ReportFiles build_ppo_report(const ppo::PpoModel& model, const forest::ForestConfig& config,
+ReportFiles build_ppo_report(const ppo::PpoModel& model, const env::EnvConfig& config,
                              const ReportOptions& options);
 
 // The report of an agent's decisions on recorded observations of any environment (one step per
@@ -79,7 +81,7 @@ void check_report_directory(const std::filesystem::path& dir);
 void write_report_files(const ReportFiles& report, const std::filesystem::path& dir);
 // build_report written to `dir` (checked first by check_report_directory unless
 // options.replace_foreign). Returns the files written.
-ReportFiles write_report(const tpg::Agent& agent, const forest::ForestConfig& config,
+ReportFiles write_report(const tpg::Agent& agent, const env::EnvConfig& config,
                          const ReportOptions& options, const std::filesystem::path& dir);
 
 // The steps whose attribution a report precomputes, ascending: all of [0, steps) when there are

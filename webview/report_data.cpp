@@ -39,12 +39,12 @@ ojson summary_json(const ReportParts& p) {
   j["root"] = t.root;
   j["root_vertex"] = explain::vertex_name(t.root_vertex);
   if (t.has_environment) {
-    j["env"] = ojson(forest::forest_config_to_json(t.config));
+    j["env"] = ojson(env::env_config_to_json(t.config));
     j["seed"] = t.seed;
     j["outcome"] = forest::outcome_name(t.outcome);
     j["final"] =
         ojson{{"time", exact(t.final_time)}, {"x", exact(t.final_x)}, {"y", exact(t.final_y)}};
-    j["goal_y"] = exact(t.config.goal_y());
+    j["goal_y"] = exact(t.config.goal_progress());
     j["goal_reached"] = t.outcome == forest::Outcome::Goal;
     j["tpg_score"] = exact(t.tpg_score);
     j["ppo_return"] = exact(t.ppo_return);
@@ -120,7 +120,7 @@ ojson steps_json(const ReportParts& p) {
     distances.reserve(n * t.observation_size);
     for (double d : t.distances)
       distances.push_back(static_cast<std::uint8_t>(
-          std::lround(std::clamp(d / t.config.lidar_range, 0.0, 1.0) * 255)));
+          std::lround(std::clamp(d / t.config.reading_range(), 0.0, 1.0) * 255)));
     j["distances"] = base64_encode(distances.data(), distances.size());
   }
   if (t.policy == explain::TracePolicy::kTpg) {
@@ -293,9 +293,11 @@ ojson report_data(const ReportParts& p) {
   j["summary"] = summary_json(p);
   const explain::InputNames names = explain::trace_input_names(t);
   j["names"] = ojson{{"prefix", names.prefix}, {"directions", names.directions}};
-  j["lidar"] = t.has_environment
-                   ? ojson{{"beams", t.observation_size}, {"range", exact(t.config.lidar_range)}}
-                   : ojson(nullptr);
+  // The LiDAR fan is drawn on the forest's trajectory picture only.
+  j["lidar"] =
+      t.has_environment && t.config.is_forest()
+          ? ojson{{"beams", t.observation_size}, {"range", exact(t.config.reading_range())}}
+          : ojson(nullptr);
   if (p.image) {
     const render::Viewport& v = p.image->second;
     j["image"] = ojson{{"file", p.image->first},
@@ -312,8 +314,8 @@ ojson report_data(const ReportParts& p) {
       actions.push_back(
           ojson::array({p.agent->actions[a].id, explain::trace_action_label(*p.agent, t, a)}));
   } else {
-    for (int a = 0; a < t.config.nb_actions; ++a)
-      actions.push_back(ojson::array({a, forest::action_label(t.config, a)}));
+    for (int a = 0; a < t.config.nb_actions(); ++a)
+      actions.push_back(ojson::array({a, t.config.action_label(a)}));
   }
   j["actions"] = std::move(actions);
   if (tpg && p.agent) {

@@ -21,22 +21,21 @@ ojson whatif_json(const explain::EpisodeTrace& trace, const explain::WhatifResul
     const explain::StepWhatif& s = w.steps[i];
     critical.push_back(ojson::array(
         {s.step, json_double<ojson>(s.importance), s.best_action,
-         forest::action_label(trace.config, s.best_action),
+         trace.config.action_label(s.best_action),
          forest::outcome_name(s.alternatives[static_cast<std::size_t>(s.best_action)].outcome),
          s.agent_among_best}));
   }
   const explain::PointOfNoReturn& p = w.point_of_no_return;
   ojson pnr = nullptr;
   if (p.applies) {
-    pnr = ojson{
-        {"step", p.found ? ojson(p.step) : ojson(nullptr)},
-        {"at_or_before", p.at_or_before},
-        {"last_step_rescuable", p.last_step_rescuable},
-        {"last_rescue_step", p.has_rescue ? ojson(p.last_rescue_step) : ojson(nullptr)},
-        {"rescue_action", p.has_rescue ? ojson(p.rescue_action) : ojson(nullptr)},
-        {"rescue_label", p.has_rescue ? ojson(forest::action_label(trace.config, p.rescue_action))
-                                      : ojson(nullptr)},
-        {"last_goal_step", p.has_goal_rescue ? ojson(p.last_goal_step) : ojson(nullptr)}};
+    pnr = ojson{{"step", p.found ? ojson(p.step) : ojson(nullptr)},
+                {"at_or_before", p.at_or_before},
+                {"last_step_rescuable", p.last_step_rescuable},
+                {"last_rescue_step", p.has_rescue ? ojson(p.last_rescue_step) : ojson(nullptr)},
+                {"rescue_action", p.has_rescue ? ojson(p.rescue_action) : ojson(nullptr)},
+                {"rescue_label",
+                 p.has_rescue ? ojson(trace.config.action_label(p.rescue_action)) : ojson(nullptr)},
+                {"last_goal_step", p.has_goal_rescue ? ojson(p.last_goal_step) : ojson(nullptr)}};
   }
   return ojson{{"hold", w.hold},
                {"first_step", w.first_step},
@@ -53,7 +52,7 @@ ojson timeline_json(const explain::EpisodeTrace& trace,
                     const explain::RobustnessSummary* robustness,
                     const explain::WhatifResult* whatif) {
   ojson j;
-  j["range"] = json_double<ojson>(trace.config.lidar_range);
+  j["range"] = json_double<ojson>(trace.config.reading_range());
   if (robustness) {
     std::vector<double> radius;  // per step, metres (+inf: any reading of the read beams)
     radius.reserve(robustness->steps.size());

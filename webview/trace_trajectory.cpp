@@ -4,7 +4,7 @@ namespace tpgx::webview {
 
 render::TrajectoryInput trajectory_from_trace(const explain::EpisodeTrace& trace) {
   render::TrajectoryInput input;
-  input.env = trace.config;
+  input.env = trace.config.require_forest("the trajectory picture");
   input.seed = trace.seed;
   input.steps.reserve(trace.steps.size());
   for (std::size_t k = 0; k < trace.steps.size(); ++k) {

@@ -83,7 +83,7 @@ void check_maximal(const tpg::Agent& agent, const EpisodeTrace& t, std::size_t m
                    std::uint64_t seed) {
   DecisionCertifier certifier(agent, t);
   Rng rng(hash_seq({seed, 0x3A7}));
-  const double range = t.config.lidar_range;
+  const double range = t.config.reading_range();
   const std::size_t stride = std::max<std::size_t>(1, t.steps.size() / max_steps);
   for (std::size_t k = 0; k < t.steps.size(); k += stride) {
     const CertifiedRadius c = certifier.certify(k);
@@ -150,7 +150,7 @@ TEST(Robustness, RadiusStaysBelowEveryActionChangeFound) {
         for (const Crossing* x : {&th.lower, &th.upper}) {
           if (!x->found) continue;
           ++compared;
-          EXPECT_LT(c.radius, std::abs(x->threshold - th.value) * t.config.lidar_range)
+          EXPECT_LT(c.radius, std::abs(x->threshold - th.value) * t.config.reading_range())
               << "seed " << seed << " step " << k << " beam " << th.beam;
         }
     }

@@ -96,7 +96,7 @@ TEST(Trace, StepRecordsAreConsistent) {
     }
     EXPECT_EQ(ran, expected_programs);
     for (std::size_t b = 0; b < t.observation_size; ++b)
-      EXPECT_EQ(t.observation(i)[b], t.distance(i)[b] / t.config.lidar_range);
+      EXPECT_EQ(t.observation(i)[b], t.distance(i)[b] / t.config.reading_range());
   }
 }
 
