@@ -244,8 +244,8 @@ ReportFiles build_report(const tpg::Agent& agent, const env::EnvConfig& config,
     png = std::move(image);
   } else {
     parts.notes.push_back(std::string("A ") + env::kind_name(config.kind()) +
-                          " episode: the trajectory picture, the LiDAR fan and the what-if "
-                          "rollouts are the drone forest's and are left out.");
+                          " episode: the trajectory picture and the what-if rollouts are the "
+                          "drone forest's and are left out.");
   }
   add_graphs(agent, o.root, trace, usage_of(agent, stats), parts, out);
   const bool episode_only = seeds.first == o.seed && seeds.last == o.seed &&

@@ -294,10 +294,12 @@ ojson report_data(const ReportParts& p) {
   const explain::InputNames names = explain::trace_input_names(t);
   j["names"] = ojson{{"prefix", names.prefix}, {"directions", names.directions}};
   // The LiDAR fan is drawn on the forest's trajectory picture only.
-  j["lidar"] =
-      t.has_environment && t.config.is_forest()
-          ? ojson{{"beams", t.observation_size}, {"range", exact(t.config.reading_range())}}
-          : ojson(nullptr);
+  j["lidar"] = t.has_environment ? ojson{{"beams", t.observation_size},
+                                         {"range", exact(t.config.reading_range())}}
+                                 : ojson(nullptr);
+  // What to draw: the forest's beams cover a full turn (no field, so its data stay as they
+  // were); the corridor's a half fan from right to left (docs/corridor-format.md).
+  if (t.has_environment && t.config.corridor()) j["lidar"]["fan_degrees"] = 180;
   if (p.image) {
     const render::Viewport& v = p.image->second;
     j["image"] = ojson{{"file", p.image->first},

@@ -23,12 +23,12 @@ std::string corridor() {
   return shell_word((fs::path(TPGX_SOURCE_DIR) / "examples" / "envs" / "corridor.json").string());
 }
 
-// A small run: a few dozen generations of a small population train in seconds.
+// A small run: 40 generations of 100 roots train in about a second.
 constexpr const char* kParams = R"({
-  "nbGenerations": 30, "maxNbActionsPerEval": 60, "nbIterationsPerPolicyEvaluation": 3,
-  "archiveSize": 50, "nbRegisters": 8, "nbProgramConstant": 2, "ratioDeletedRoots": 0.5,
-  "mutation": {"tpg": {"nbRoots": 24, "maxInitOutgoingEdges": 3, "maxOutgoingEdges": 4},
-               "prog": {"maxProgramSize": 12}}
+  "nbGenerations": 40, "maxNbActionsPerEval": 60, "nbIterationsPerPolicyEvaluation": 5,
+  "archiveSize": 50, "nbRegisters": 8,
+  "mutation": {"tpg": {"nbRoots": 100, "maxInitOutgoingEdges": 3, "maxOutgoingEdges": 5},
+               "prog": {"maxProgramSize": 20}}
 })";
 
 class CorridorCli : public ::testing::Test {
@@ -62,7 +62,9 @@ TEST_F(CorridorCli, TrainsAnAgentThatReachesTheGoal) {
       cli("eval " + path("agent.json") + " --env " + corridor() + " --seeds 0..49 --json");
   ASSERT_EQ(eval.code, 0) << eval.err;
   const nlohmann::json j = json_of(eval);
-  EXPECT_GT(j["goals"].get<int>(), 0);
+  // Straight ahead reaches the goal on about 1 seed in 10 (three pillars to miss): the trained
+  // agent steers round them on most.
+  EXPECT_GT(j["goals"].get<int>(), 25);
   EXPECT_EQ(j["episodes"].size(), 50u);
   EXPECT_GT(j["mean_final_y"].get<double>(), 0);
   // The agent file records the environment it was trained in, with its kind.
@@ -85,7 +87,11 @@ TEST_F(CorridorCli, TracesVerifiesAndExplains) {
   EXPECT_FALSE(json_of(why).empty());
   const CliResult text = cli("why " + path("trace.json") + " " + path("agent.json"));
   ASSERT_EQ(text.code, 0) << text.err;
-  EXPECT_NE(text.out.find("b"), std::string::npos);
+  // Corridor action labels and beam directions, not the forest's.
+  EXPECT_TRUE(text.out.find("\"fwd\"") != std::string::npos ||
+              text.out.find(" deg\"") != std::string::npos)
+      << text.out;
+  EXPECT_EQ(text.out.find("m/s\""), std::string::npos) << text.out;
 }
 
 TEST_F(CorridorCli, StatsPruneDotAndReport) {

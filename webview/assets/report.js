@@ -473,12 +473,15 @@
     g.fillStyle = '#999';
     g.font = '11px sans-serif';
     g.fillText('forward (+y)', cx + 4, 12);
-    // Beam i points 360 i / n degrees counter-clockwise from +x; the canvas' y grows downward.
+    // Beam i points 360 i / n degrees counter-clockwise from +x, or fan_degrees i / (n - 1) for
+    // a fan narrower than a turn (the corridor's); the canvas' y grows downward.
+    const fan = data.lidar.fan_degrees ? num(data.lidar.fan_degrees) * Math.PI / 180 : 0;
+    const beamAngle = fan && n > 1 ? fan / (n - 1) : 2 * Math.PI / n;
     for (let pass = 0; pass < 2; ++pass) {
       for (let i = 0; i < n; ++i) {
         const read = reads.has(i);
         if ((pass === 1) !== read) continue;
-        const angle = 2 * Math.PI * i / n, r = radius * Math.min(distances[i] / range, 1);
+        const angle = beamAngle * i, r = radius * Math.min(distances[i] / range, 1);
         const ex = cx + r * Math.cos(angle), ey = cy - r * Math.sin(angle);
         g.strokeStyle = read ? '#d9480f' : (distances[i] < range ? '#7a9cc6' : '#e3e3e3');
         g.lineWidth = read ? 2.5 : 1;
