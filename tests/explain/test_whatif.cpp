@@ -24,7 +24,7 @@ AlternativeOutcome replay_from_start(const tpg::Agent& agent, const EpisodeTrace
                                      std::uint32_t k, int a, std::uint32_t hold) {
   const tpg::CompiledAgent compiled = tpg::compile_agent(agent);
   tpg::DecisionState state(compiled);
-  forest::ForestEnv env(t.config);
+  forest::ForestEnv env(*t.config.forest());
   env.reset(t.seed);
   for (std::uint32_t j = 0; j < k; ++j) env.step(t.steps[j].action_id);
   for (std::uint32_t i = 0; i < hold && !env.done(); ++i) env.step(a);
