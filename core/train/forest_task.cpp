@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <type_traits>
 
 #include "core/forest/actions.hpp"
 #include "core/tpg/compiled_agent.hpp"
@@ -10,44 +11,47 @@
 
 namespace tpgx::train {
 
-std::string ForestLearningEnvironment::action_label(int action) const {
-  return forest::action_label(env_.config(), action);
+tpg::EnvironmentFactory environment_factory(const env::EnvConfig& config) {
+  if (const forest::ForestConfig* forest = config.forest())
+    return forest_environment_factory(*forest);
+  return [corridor = *config.corridor()] {
+    return std::make_unique<EpisodeLearningEnvironment<env::CorridorEpisode>>(corridor);
+  };
 }
 
 tpg::EnvironmentFactory forest_environment_factory(const forest::ForestConfig& config) {
   return [config] { return std::make_unique<ForestLearningEnvironment>(config); };
 }
 
-EpisodeResult run_episode(forest::ForestEnv& env, std::uint64_t seed, const Policy& policy,
-                          forest::NoisyLidar* noise) {
-  env.reset(seed);
-  if (noise) noise->reset(seed);
-  EpisodeResult r;
-  r.seed = seed;
-  while (!env.done()) {
-    env.step(policy(noise ? noise->observe(env.lidar_distances()) : env.observation()));
-    r.ppo_return += env.last_ppo_reward();
-  }
-  r.outcome = env.outcome();
-  r.final_y = env.y();
-  r.steps = env.steps();
-  r.tpg_score = env.tpg_score();
-  return r;
+namespace {
+// A fresh episode of the type env::with_episode chose for `config`.
+template <class Episode>
+Episode make_episode(const env::EnvConfig& config) {
+  if constexpr (std::is_same_v<Episode, env::ForestEpisode>)
+    return Episode(*config.forest());
+  else
+    return Episode(*config.corridor());
 }
+}  // namespace
 
-EvalSummary evaluate(const forest::ForestConfig& config, std::uint64_t first, std::uint64_t last,
+EvalSummary evaluate(const env::EnvConfig& config, std::uint64_t first, std::uint64_t last,
                      const PolicyFactory& make_policy, int threads,
                      const forest::LidarNoise& noise) {
   if (last < first) throw std::invalid_argument("empty seed range");
   EvalSummary s;
   s.episodes.resize(static_cast<std::size_t>(last - first + 1));
   ThreadPool pool(std::max(1, threads));
-  pool.parallel_for(s.episodes.size(), [&](int) {
-    return [&, env = forest::ForestEnv(config), policy = make_policy(),
-            noisy = forest::NoisyLidar(noise, config.n_lidar_beams, config.lidar_range)](
-               std::size_t i) mutable {
-      s.episodes[i] = run_episode(env, first + i, policy, noise.active() ? &noisy : nullptr);
-    };
+  // The concrete episode type is chosen once (with_episode), so every step is a direct call; each
+  // worker thread makes its own episode of that type.
+  env::with_episode(config, [&](auto& chosen) {
+    using Episode = std::remove_reference_t<decltype(chosen)>;
+    pool.parallel_for(s.episodes.size(), [&](int) {
+      return [&, episode = make_episode<Episode>(config), policy = make_policy(),
+              noisy = forest::NoisyLidar(noise, config.observation_size(), config.reading_range())](
+                 std::size_t i) mutable {
+        s.episodes[i] = run_episode(episode, first + i, policy, noise.active() ? &noisy : nullptr);
+      };
+    });
   });
   double y = 0;
   for (const EpisodeResult& e : s.episodes) {
