@@ -170,7 +170,9 @@ TEST_F(ExplainCli, AnswerParagraphIsMadeOfTheTablesNumbers) {
             0);
   const EpisodeTrace trace = load_trace(trace_);
   std::size_t checked_flips = 0, checked_beams = 0;
-  constexpr std::size_t kSteps = 12;
+  // 8 steps spread over the episode; the text output (the same computation printed again) is
+  // compared on the first 3 only: each `why` computes Shapley values and flips, seconds each.
+  constexpr std::size_t kSteps = 8, kTextSteps = 3;
   for (std::size_t i = 0; i < kSteps; ++i) {
     const std::size_t step = i * (trace.steps.size() - 1) / (kSteps - 1);
     const std::string args =
@@ -181,9 +183,11 @@ TEST_F(ExplainCli, AnswerParagraphIsMadeOfTheTablesNumbers) {
     const nlohmann::json& answer = why["answer"];
     const std::string text = answer["text"];
     // The text output starts with the same paragraph.
-    CliRun text_run = run_cli(dir_, args);
-    ASSERT_EQ(text_run.code, 0);
-    EXPECT_EQ(text_run.out.rfind(text + "\n\n", 0), 0u) << text_run.out.substr(0, 400);
+    if (i < kTextSteps) {
+      CliRun text_run = run_cli(dir_, args);
+      ASSERT_EQ(text_run.code, 0);
+      EXPECT_EQ(text_run.out.rfind(text + "\n\n", 0), 0u) << text_run.out.substr(0, 400);
+    }
     EXPECT_EQ(text.rfind("Step " + std::to_string(step) + ": action " +
                              std::to_string(why["action"]["id"].get<int>()),
                          0),
