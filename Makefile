@@ -9,11 +9,13 @@ CLI         = $(BUILD)/cli/tpg-explain
 # The sanitizer build: clang when present (the fuzz build needs it anyway), else the default
 # compiler; -O1 keeps ASan's reports readable and the suite fast. Labels listed in
 # SANITIZE_EXCLUDE_LABELS (a CTest regex) are left out of the sanitizer run only: by default the
-# `long` ones (whole bundled-agent episodes, run in the Release pass), so that the suite stays
-# within CI's time; SANITIZE_EXCLUDE_LABELS= runs every test twice.
+# `long` ones (whole bundled-agent episodes, run in the Release pass) and `browser` (the report
+# in Chromium: the report's C++ side runs under the sanitizers in the webview tests, the browser
+# adds only JavaScript), so that the suite stays within CI's time; SANITIZE_EXCLUDE_LABELS= runs
+# every test twice.
 SANITIZE_CXX            ?= $(shell command -v clang++ 2>/dev/null)
 SANITIZE_CC             ?= $(shell command -v clang 2>/dev/null)
-SANITIZE_EXCLUDE_LABELS ?= long
+SANITIZE_EXCLUDE_LABELS ?= long|browser
 SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:check_initialization_order=1 \
                LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
                UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
