@@ -12,8 +12,8 @@
 #include "core/train/learning_curve.hpp"
 #include "core/util/atomic_file.hpp"
 #include "core/util/json_config.hpp"
+#include "core/util/json_reader.hpp"
 #include "explain/input_names.hpp"
-#include "explain/json_values.hpp"
 #include "explain/stats.hpp"
 #include "render/importance_chart.hpp"
 #include "render/line_chart.hpp"
@@ -64,30 +64,30 @@ struct PlotImportanceOptions {
 // The "importance" object of a stats document (docs/trace-format.md) as the chart's input.
 render::ImportanceChartInput importance_from_stats(const std::string& path) {
   const nlohmann::json doc = load_json_file(path);
-  const explain::JsonReader r(doc, path);
+  const JsonReader r(doc, path);
   if (r["format"].string() != explain::kStatsFormatName)
     r["format"].fail(std::string("expected \"") + explain::kStatsFormatName + "\"");
   if (r["importance"].json().is_null())
     r["importance"].fail("the stats were collected with --no-importance; run stats without it");
   const forest::ForestConfig env =
       forest::forest_config_from_json(r["env"].json(), path + " (field 'env')");
-  const explain::JsonReader m = r["importance"];
-  const explain::JsonReader beams = m["beams"];
+  const JsonReader m = r["importance"];
+  const JsonReader beams = m["beams"];
   const std::size_t n = beams.array_size(static_cast<std::size_t>(env.n_lidar_beams));
   const explain::InputNames names = explain::lidar_input_names(n);
   render::ImportanceChartInput in;
   in.decisions = m["decisions"].uint64();
   in.title = "Beam importance over " + std::to_string(in.decisions) + " decisions";
   for (std::size_t b = 0; b < n; ++b) {
-    const explain::JsonReader beam = beams.at(b);
+    const JsonReader beam = beams.at(b);
     if (beam["beam"].uint64() != b) beam["beam"].fail("expected " + std::to_string(b));
     in.labels.push_back(names.label(b));
     in.mean_abs.push_back(beam["mean_abs_shapley"].number());
     in.top.push_back(beam["top_beam_decisions"].uint64());
-    const explain::JsonReader samples = beam["samples"];
+    const JsonReader samples = beam["samples"];
     auto& out = in.samples.emplace_back();
     for (std::size_t k = 0; k < samples.array_size(); ++k) {
-      const explain::JsonReader sample = samples.at(k);
+      const JsonReader sample = samples.at(k);
       sample.array_size(2);
       out.emplace_back(sample.at(0).number(), sample.at(1).number());
     }

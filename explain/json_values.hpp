@@ -1,11 +1,11 @@
 #pragma once
 // JSON helpers shared by the trace, stats and why documents: doubles that round-trip bit for bit
-// (non-finite values as the strings "nan", "inf", "-inf", since JSON has no such numbers), and a
-// reader that names the field path of every error ("steps[3].path[0].winner").
+// (non-finite values as the strings "nan", "inf", "-inf", since JSON has no such numbers; the
+// reader, tpgx::JsonReader in core/util/json_reader.hpp, reads them back) and the documents'
+// common first keys.
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <cstdint>
 #include <string>
 
 namespace tpgx::explain {
@@ -24,37 +24,5 @@ nlohmann::ordered_json document_header(const char* format, int version,
                                        const std::string& agent_hash);
 // A UAV state {time, x, y, vx, vy} (why's "state", the trace's "final").
 nlohmann::ordered_json uav_state_json(double time, double x, double y, double vx, double vy);
-
-// Reads one field of a JSON document; every error throws tpgx::ConfigError reading
-// "ORIGIN: field 'PATH': reason".
-class JsonReader {
- public:
-  JsonReader(const nlohmann::json& value, const std::string& origin, std::string path = "");
-
-  // A required key of an object.
-  JsonReader operator[](const char* key) const;
-  bool has(const char* key) const;
-  // An element of an array (checked).
-  JsonReader at(std::size_t index) const;
-  // The size of an array; `expected` (when not SIZE_MAX) must match.
-  std::size_t array_size(std::size_t expected = SIZE_MAX) const;
-  // Rejects keys of an object outside `allowed` (a nullptr-terminated list).
-  void allow_only(const char* const* allowed) const;
-
-  double number() const;  // a JSON number or "nan" / "inf" / "-inf"
-  std::int64_t integer(std::int64_t min, std::int64_t max) const;
-  std::uint64_t uint64() const;
-  std::string string() const;
-
-  const nlohmann::json& json() const { return value_; }
-  const std::string& origin() const { return origin_; }
-  const std::string& path() const { return path_; }
-  [[noreturn]] void fail(const std::string& reason) const;
-
- private:
-  const nlohmann::json& value_;
-  const std::string& origin_;
-  std::string path_;
-};
 
 }  // namespace tpgx::explain

@@ -2,7 +2,7 @@
 
 #include "core/tpg/agent_file.hpp"
 #include "core/util/json_config.hpp"
-#include "explain/json_values.hpp"
+#include "core/util/json_reader.hpp"
 #include "explain/stats.hpp"
 
 namespace tpgx::explain {

@@ -9,6 +9,7 @@
 #include "core/forest/config.hpp"
 #include "core/util/atomic_file.hpp"
 #include "core/util/json_config.hpp"
+#include "core/util/json_reader.hpp"
 #include "explain/episode.hpp"
 #include "explain/json_values.hpp"
 

@@ -7,23 +7,6 @@
 namespace tpgx::ppo {
 namespace {
 
-// JsonFields has no array reader: net_arch {"pi": [..], "vf": [..]} is read here.
-std::vector<int> read_layers(const nlohmann::json& arch, const char* key, std::vector<int> fallback,
-                             const std::string& origin) {
-  const auto it = arch.find(key);
-  if (it == arch.end()) return fallback;
-  const std::string where = origin + ": field 'net_arch." + key + "': ";
-  if (!it->is_array() || it->empty() || it->size() > 8)
-    throw ConfigError(where + "expected an array of 1 to 8 layer widths, got " + it->dump());
-  std::vector<int> widths;
-  for (const auto& w : *it) {
-    if (!w.is_number_integer() || w.get<long long>() < 1 || w.get<long long>() > 4096)
-      throw ConfigError(where + "layer width " + w.dump() + " is not an integer in [1, 4096]");
-    widths.push_back(w.get<int>());
-  }
-  return widths;
-}
-
 template <class E>
 E read_choice(JsonFields& f, const char* key, E current,
               std::initializer_list<std::pair<const char*, E>> names) {
@@ -48,19 +31,12 @@ const char* observation_scale_name(ObservationScale s) {
 
 PpoConfig ppo_config_from_json(const nlohmann::json& json, const std::string& origin) {
   PpoConfig c;
-  if (!json.is_object()) throw ConfigError(origin + ": top level: expected a JSON object");
-  nlohmann::json rest = json;
-  if (const auto it = json.find("net_arch"); it != json.end()) {
-    if (!it->is_object())
-      throw ConfigError(origin + ": field 'net_arch': expected a JSON object, got " + it->dump());
-    for (auto k = it->begin(); k != it->end(); ++k)
-      if (k.key() != "pi" && k.key() != "vf")
-        throw ConfigError(origin + ": field 'net_arch." + k.key() + "': unknown key");
-    c.pi_layers = read_layers(*it, "pi", c.pi_layers, origin);
-    c.vf_layers = read_layers(*it, "vf", c.vf_layers, origin);
-    rest.erase("net_arch");
-  }
-  JsonFields f(rest, origin);
+  JsonFields f(json, origin);
+  // net_arch {"pi": [..], "vf": [..]}: 1 to 8 hidden layers of 1 to 4096 units.
+  JsonFields arch = f.object("net_arch");
+  arch.read("pi", c.pi_layers, 1, 8, 1, 4096);
+  arch.read("vf", c.vf_layers, 1, 8, 1, 4096);
+  arch.reject_unknown();
   f.read("version", c.version, 1, 1);
   f.read("learning_rate", c.learning_rate, 0, 1);
   f.read("n_steps", c.n_steps, 1, 1 << 20);

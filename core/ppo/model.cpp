@@ -7,6 +7,7 @@
 
 #include "core/util/atomic_file.hpp"
 #include "core/util/json_config.hpp"
+#include "core/util/json_reader.hpp"
 
 namespace tpgx::ppo {
 namespace {
@@ -32,23 +33,9 @@ double short_decimal(float x) {
   return std::strtod(buf, nullptr);
 }
 
-[[noreturn]] void fail(const std::string& origin, const std::string& field,
-                       const std::string& reason) {
-  throw ConfigError(origin + ": field '" + field + "': " + reason);
-}
-
-const nlohmann::json& member(const nlohmann::json& j, const char* key, const std::string& origin,
-                             const std::string& field) {
-  if (!j.is_object()) fail(origin, field, "expected a JSON object");
-  const auto it = j.find(key);
-  if (it == j.end()) fail(origin, field.empty() ? key : field + "." + key, "missing");
-  return *it;
-}
-
-float read_float(const nlohmann::json& v, const std::string& origin, const std::string& field) {
-  if (!v.is_number()) fail(origin, field, "expected a number, got " + v.dump());
-  const double x = v.get<double>();
-  if (!std::isfinite(x) || std::abs(x) > 3e38) fail(origin, field, "not a finite float32 value");
+float read_float(const JsonReader& v) {
+  const double x = v.real();
+  if (!std::isfinite(x) || std::abs(x) > 3e38) v.fail("not a finite float32 value");
   return static_cast<float>(x);
 }
 
@@ -91,41 +78,38 @@ nlohmann::ordered_json mlp_to_json(const Mlp<float>& net) {
           {"layers", std::move(layers)}};
 }
 
-void mlp_from_json(const nlohmann::json& j, const std::string& origin, const std::string& field,
-                   Mlp<float>& net) {
-  const nlohmann::json& sizes = member(j, "sizes", origin, field);
-  if (!sizes.is_array() || sizes != nlohmann::json(net.sizes()))
-    fail(origin, field + ".sizes",
-         "expected " + nlohmann::json(net.sizes()).dump() + " (from the config), got " +
-             sizes.dump());
-  const nlohmann::json& act = member(j, "activation", origin, field);
-  if (act != activation_name(net.activation()))
-    fail(origin, field + ".activation",
-         "expected \"" + std::string(activation_name(net.activation())) + "\", got " + act.dump());
-  const nlohmann::json& layers = member(j, "layers", origin, field);
-  if (!layers.is_array() || static_cast<int>(layers.size()) != net.layers())
-    fail(origin, field + ".layers",
-         "expected an array of " + std::to_string(net.layers()) + " layers");
+void mlp_from_json(const JsonReader& in, Mlp<float>& net) {
+  const nlohmann::json expected_sizes(net.sizes());
+  const JsonReader sizes = in["sizes"];
+  if (sizes.json() != expected_sizes)
+    sizes.fail("expected " + expected_sizes.dump() + " (from the config), got " +
+               sizes.json().dump());
+  const JsonReader act = in["activation"];
+  if (act.json() != activation_name(net.activation()))
+    act.fail("expected \"" + std::string(activation_name(net.activation())) + "\"" + act.got());
+  const JsonReader layers = in["layers"];
+  if (!layers.json().is_array() || static_cast<int>(layers.json().size()) != net.layers())
+    layers.fail("expected an array of " + std::to_string(net.layers()) + " layers");
   float* p = net.parameters();
   for (int l = 0; l < net.layers(); ++l) {
-    const int in = net.sizes()[l], out = net.sizes()[l + 1];
-    const std::string lf = field + ".layers[" + std::to_string(l) + "]";
-    const nlohmann::json& rows = member(layers[l], "weights", origin, lf);
-    if (!rows.is_array() || static_cast<int>(rows.size()) != out)
-      fail(origin, lf + ".weights", "expected " + std::to_string(out) + " rows");
+    const int inputs = net.sizes()[l], out = net.sizes()[l + 1];
+    const JsonReader layer = layers.at(static_cast<std::size_t>(l));
+    const JsonReader rows = layer["weights"];
+    if (!rows.json().is_array() || static_cast<int>(rows.json().size()) != out)
+      rows.fail("expected " + std::to_string(out) + " rows");
     for (int r = 0; r < out; ++r) {
-      const std::string rf = lf + ".weights[" + std::to_string(r) + "]";
-      if (!rows[r].is_array() || static_cast<int>(rows[r].size()) != in)
-        fail(origin, rf, "expected " + std::to_string(in) + " numbers");
-      for (int c = 0; c < in; ++c)
+      const JsonReader row = rows.at(static_cast<std::size_t>(r));
+      if (!row.json().is_array() || static_cast<int>(row.json().size()) != inputs)
+        row.fail("expected " + std::to_string(inputs) + " numbers");
+      for (int c = 0; c < inputs; ++c)
         p[net.weight_offset(l) + static_cast<std::size_t>(c) * out + r] =
-            read_float(rows[r][c], origin, rf);
+            read_float(row.at(static_cast<std::size_t>(c)));
     }
-    const nlohmann::json& bias = member(layers[l], "bias", origin, lf);
-    if (!bias.is_array() || static_cast<int>(bias.size()) != out)
-      fail(origin, lf + ".bias", "expected " + std::to_string(out) + " numbers");
+    const JsonReader bias = layer["bias"];
+    if (!bias.json().is_array() || static_cast<int>(bias.json().size()) != out)
+      bias.fail("expected " + std::to_string(out) + " numbers");
     for (int r = 0; r < out; ++r)
-      p[net.bias_offset(l) + r] = read_float(bias[r], origin, lf + ".bias");
+      p[net.bias_offset(l) + r] = read_float(bias.at(static_cast<std::size_t>(r)));
   }
 }
 
@@ -146,41 +130,29 @@ nlohmann::ordered_json model_to_json(const PpoModel& m) {
 }
 
 PpoModel model_from_json(const nlohmann::json& j, const std::string& origin) {
-  if (!j.is_object()) throw ConfigError(origin + ": top level: expected a JSON object");
-  const nlohmann::json& format = member(j, "format", origin, "");
-  if (format != kModelFormat)
-    fail(origin, "format", std::string("expected \"") + kModelFormat + "\", got " + format.dump());
-  const nlohmann::json& version = member(j, "version", origin, "");
-  if (version != kModelVersion)
-    fail(origin, "version",
-         "version " + version.dump() + " is not supported (this build reads " +
-             std::to_string(kModelVersion) + ")");
-  for (auto it = j.begin(); it != j.end(); ++it)
-    if (it.key() != "format" && it.key() != "version" && it.key() != "config" &&
-        it.key() != "provenance" && it.key() != "network")
-      fail(origin, it.key(), "unknown key");
-  const PpoConfig config =
-      ppo_config_from_json(member(j, "config", origin, ""), origin + " (config)");
-  const nlohmann::json& prov = member(j, "provenance", origin, "");
-  const forest::ForestConfig env = forest::forest_config_from_json(
-      member(prov, "env", origin, "provenance"), origin + " (provenance.env)");
-  auto read_u64 = [&](const char* key) {
-    const nlohmann::json& v = member(prov, key, origin, "provenance");
-    if (!v.is_number_unsigned())
-      fail(origin, std::string("provenance.") + key,
-           "expected a non-negative integer, got " + v.dump());
-    return v.get<std::uint64_t>();
-  };
-  PpoModel m(config, env, read_u64("seed"));
-  m.steps_trained = read_u64("steps_trained");
-  m.updates = static_cast<long>(read_u64("updates"));
-  if (const auto it = prov.find("commit"); it != prov.end()) {
-    if (!it->is_string()) fail(origin, "provenance.commit", "expected a string, got " + it->dump());
-    m.commit = it->get<std::string>();
-  }
-  const nlohmann::json& net = member(j, "network", origin, "");
-  mlp_from_json(member(net, "policy", origin, "network"), origin, "network.policy", m.policy);
-  mlp_from_json(member(net, "value", origin, "network"), origin, "network.value", m.value);
+  const JsonReader in(j, origin);
+  in.expect_object();
+  const JsonReader format = in["format"];
+  if (format.json() != kModelFormat)
+    format.fail(std::string("expected \"") + kModelFormat + "\"" + format.got());
+  const JsonReader version = in["version"];
+  if (version.json() != kModelVersion)
+    version.fail("version " + version.json().dump() + " is not supported (this build reads " +
+                 std::to_string(kModelVersion) + ")");
+  static const char* const known[] = {"format",     "version", "config",
+                                      "provenance", "network", nullptr};
+  in.allow_only(known);
+  const PpoConfig config = ppo_config_from_json(in["config"].json(), origin + " (config)");
+  const JsonReader prov = in["provenance"];
+  const forest::ForestConfig env =
+      forest::forest_config_from_json(prov["env"].json(), origin + " (provenance.env)");
+  PpoModel m(config, env, prov["seed"].uint64());
+  m.steps_trained = prov["steps_trained"].uint64();
+  m.updates = static_cast<long>(prov["updates"].integer(0, INT64_MAX));
+  if (prov.has("commit")) m.commit = prov["commit"].string();
+  const JsonReader net = in["network"];
+  mlp_from_json(net["policy"], m.policy);
+  mlp_from_json(net["value"], m.value);
   return m;
 }
 

@@ -11,6 +11,7 @@
 #include "core/ppo/config.hpp"
 #include "core/ppo/mlp.hpp"
 #include "core/train/forest_task.hpp"
+#include "core/util/json_reader.hpp"
 
 namespace tpgx::ppo {
 
@@ -55,8 +56,7 @@ train::PolicyFactory greedy_policy(const PpoModel& model);
 // A network's JSON: {"sizes": [...], "activation": "...", "layers": [{"weights": [[row]...],
 // "bias": [...]}...]} (weights row-major: one row per output unit).
 nlohmann::ordered_json mlp_to_json(const Mlp<float>& net);
-// Fills `net` (whose sizes and activation must match); `field` names it in errors.
-void mlp_from_json(const nlohmann::json& json, const std::string& origin, const std::string& field,
-                   Mlp<float>& net);
+// Fills `net` (whose sizes and activation must match) from the network at `in`.
+void mlp_from_json(const JsonReader& in, Mlp<float>& net);
 
 }  // namespace tpgx::ppo

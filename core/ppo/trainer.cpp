@@ -19,6 +19,7 @@
 #include "core/util/build_info.hpp"
 #include "core/util/cbor_file.hpp"
 #include "core/util/json_config.hpp"
+#include "core/util/json_reader.hpp"
 #include "core/util/thread_pool.hpp"
 
 namespace tpgx::ppo {
@@ -443,27 +444,13 @@ nlohmann::json floats(const float* p, std::size_t n) {
   return nlohmann::json(std::vector<float>(p, p + n));
 }
 
-void read_floats(const nlohmann::json& j, const char* key, float* out, std::size_t n,
-                 const std::string& origin) {
-  const auto it = j.find(key);
-  if (it == j.end() || !it->is_array() || it->size() != n)
-    throw ConfigError(origin + ": field '" + key + "': expected an array of " + std::to_string(n) +
-                      " numbers");
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!(*it)[i].is_number())
-      throw ConfigError(origin + ": field '" + key + "': not a number at " + std::to_string(i));
-    out[i] = static_cast<float>((*it)[i].get<double>());
-  }
+void read_floats(const JsonReader& in, float* out, std::size_t n) {
+  in.array_size(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<float>(in.at(i).real());
 }
 
 // A counter of the run (updates, steps, episodes): a non-negative integer below 2^62.
-long read_count(const nlohmann::json& j, const char* key, const std::string& origin) {
-  const auto it = j.find(key);
-  if (it == j.end() || !it->is_number_unsigned() || it->get<std::uint64_t>() > (1ULL << 62))
-    throw ConfigError(origin + ": field '" + key + "': expected an integer in [0, 2^62], got " +
-                      (it == j.end() ? std::string("nothing") : it->dump()));
-  return static_cast<long>(it->get<std::uint64_t>());
-}
+long read_count(const JsonReader& in) { return static_cast<long>(in.integer(0, 1LL << 62)); }
 
 }  // namespace
 
@@ -500,85 +487,72 @@ void PpoTrainer::load_checkpoint(const std::filesystem::path& path) {
   Impl& m = *impl_;
   const std::string origin = path.string();
   const nlohmann::json j = read_cbor_file(path, "PPO checkpoint");
-  try {
-    if (j.value("format", "") != kCheckpointFormat || j.value("version", 0) != kCheckpointVersion)
-      throw ConfigError(origin + ": not a version " + std::to_string(kCheckpointVersion) +
-                        " PPO checkpoint");
-    if (ppo_config_from_json(j.at("config"), origin) != m.c)
-      throw ConfigError(origin + ": the checkpoint was written with another PPO config");
-    if (forest::forest_config_from_json(j.at("env"), origin) != m.setup.env)
-      throw ConfigError(origin + ": the checkpoint was written with another environment");
-    if (j.at("seed").get<std::uint64_t>() != m.setup.seed)
-      throw ConfigError(origin + ": the checkpoint was written with seed " + j.at("seed").dump() +
-                        ", not " + std::to_string(m.setup.seed));
-    read_floats(j, "policy", m.model.policy.parameters(), m.model.policy.parameter_count(), origin);
-    read_floats(j, "value", m.model.value.parameters(), m.model.value.parameter_count(), origin);
-    read_floats(j, "policy_m", m.adam_policy.m.data(), m.adam_policy.m.size(), origin);
-    read_floats(j, "policy_v", m.adam_policy.v.data(), m.adam_policy.v.size(), origin);
-    read_floats(j, "value_m", m.adam_value.m.data(), m.adam_value.m.size(), origin);
-    read_floats(j, "value_v", m.adam_value.v.data(), m.adam_value.v.size(), origin);
-    m.adam_policy.steps = m.adam_value.steps = read_count(j, "adam_steps", origin);
-    m.model.updates = read_count(j, "updates", origin);
-    m.model.steps_trained = static_cast<std::uint64_t>(read_count(j, "steps", origin));
-    m.episodes_total = read_count(j, "episodes", origin);
-    const nlohmann::json& envs = j.at("envs");
-    if (!envs.is_array() || envs.size() != m.env_states.size())
-      throw ConfigError(origin + ": field 'envs': expected " + std::to_string(m.env_states.size()) +
-                        " environments");
-    for (Group& g : m.groups)
-      for (int k = 0; k < g.count; ++k) {
-        const int e = g.first + k;
-        EnvState& s = m.env_states[static_cast<std::size_t>(e)];
-        s.episodes = envs[e].at("episodes").get<std::uint64_t>();
-        // Checked before narrowing: 2^32 + 1 must not read as action 1.
-        const nlohmann::json& actions = envs[e].at("actions");
-        if (!actions.is_array())
-          throw ConfigError(origin + ": field 'envs[" + std::to_string(e) +
-                            "].actions': expected an array");
-        s.actions.clear();
-        for (const nlohmann::json& a : actions) {
-          if (!a.is_number_integer() || a.get<std::int64_t>() < 0 ||
-              a.get<std::int64_t>() >= m.nb_actions)
-            throw ConfigError(origin + ": field 'envs[" + std::to_string(e) +
-                              "].actions': " + a.dump() + " is not an action");
-          s.actions.push_back(a.get<int>());
-        }
-        s.ret = 0;
-        s.length = 0;
-        // An episode is a pure function of (config, seed, actions): replay it.
-        forest::ForestEnv& env = g.envs[static_cast<std::size_t>(k)];
-        env.reset(training_episode_seed(m.setup.seed, e, s.episodes));
-        for (int a : s.actions) {
-          if (env.done() || a < 0 || a >= m.nb_actions)
-            throw ConfigError(origin + ": field 'envs[" + std::to_string(e) +
-                              "].actions': does not replay");
-          env.step(a);
-          s.ret += env.last_ppo_reward();
-          ++s.length;
-        }
-        if (env.done())
-          throw ConfigError(origin + ": field 'envs[" + std::to_string(e) +
-                            "].actions': does not replay");
+  const JsonReader in(j, origin);
+  in.expect_object();
+  if (in["format"].json() != kCheckpointFormat)
+    in["format"].fail("not a PPO checkpoint" + in["format"].got());
+  if (in["version"].json() != kCheckpointVersion)
+    in["version"].fail("not a version " + std::to_string(kCheckpointVersion) + " PPO checkpoint" +
+                       in["version"].got());
+  if (ppo_config_from_json(in["config"].json(), origin) != m.c)
+    in["config"].fail("the checkpoint was written with another PPO config");
+  if (forest::forest_config_from_json(in["env"].json(), origin) != m.setup.env)
+    in["env"].fail("the checkpoint was written with another environment");
+  if (in["seed"].uint64() != m.setup.seed)
+    in["seed"].fail("the checkpoint was written with seed " + in["seed"].json().dump() + ", not " +
+                    std::to_string(m.setup.seed));
+  read_floats(in["policy"], m.model.policy.parameters(), m.model.policy.parameter_count());
+  read_floats(in["value"], m.model.value.parameters(), m.model.value.parameter_count());
+  read_floats(in["policy_m"], m.adam_policy.m.data(), m.adam_policy.m.size());
+  read_floats(in["policy_v"], m.adam_policy.v.data(), m.adam_policy.v.size());
+  read_floats(in["value_m"], m.adam_value.m.data(), m.adam_value.m.size());
+  read_floats(in["value_v"], m.adam_value.v.data(), m.adam_value.v.size());
+  m.adam_policy.steps = m.adam_value.steps = read_count(in["adam_steps"]);
+  m.model.updates = read_count(in["updates"]);
+  m.model.steps_trained = static_cast<std::uint64_t>(read_count(in["steps"]));
+  m.episodes_total = read_count(in["episodes"]);
+  const JsonReader envs = in["envs"];
+  if (!envs.json().is_array() || envs.json().size() != m.env_states.size())
+    envs.fail("expected " + std::to_string(m.env_states.size()) + " environments");
+  for (Group& g : m.groups)
+    for (int k = 0; k < g.count; ++k) {
+      const int e = g.first + k;
+      EnvState& s = m.env_states[static_cast<std::size_t>(e)];
+      const JsonReader state = envs.at(static_cast<std::size_t>(e));
+      s.episodes = state["episodes"].uint64();
+      // Checked before narrowing: 2^32 + 1 must not read as action 1.
+      const JsonReader actions = state["actions"];
+      s.actions.clear();
+      for (std::size_t a = 0, n = actions.array_size(); a < n; ++a)
+        s.actions.push_back(static_cast<int>(actions.at(a).integer(0, m.nb_actions - 1)));
+      s.ret = 0;
+      s.length = 0;
+      // An episode is a pure function of (config, seed, actions): replay it.
+      forest::ForestEnv& env = g.envs[static_cast<std::size_t>(k)];
+      env.reset(training_episode_seed(m.setup.seed, e, s.episodes));
+      for (int a : s.actions) {
+        if (env.done()) actions.fail("does not replay");
+        env.step(a);
+        s.ret += env.last_ppo_reward();
+        ++s.length;
       }
-    m.recent.clear();
-    const nlohmann::json& recent = j.at("recent");
-    if (!recent.is_array() || recent.size() > kRecentEpisodes)
-      throw ConfigError(origin + ": field 'recent': expected an array of at most " +
-                        std::to_string(kRecentEpisodes) + " episodes");
-    for (const auto& e : recent) {
-      // [return, length, outcome]: a finished episode ended in a collision, the goal or truncation.
-      if (!e.is_array() || e.size() != 3 || !e[0].is_number() ||
-          !std::isfinite(e[0].get<double>()) || !e[1].is_number_unsigned() ||
-          e[1].get<std::uint64_t>() > 1U << 30 || !e[2].is_number_unsigned() ||
-          e[2].get<std::uint64_t>() < static_cast<std::uint64_t>(forest::Outcome::Collision) ||
-          e[2].get<std::uint64_t>() > static_cast<std::uint64_t>(forest::Outcome::Truncated))
-        throw ConfigError(
-            origin + ": field 'recent': expected [return, length, outcome 1..3], got " + e.dump());
-      m.recent.push_back(
-          {e[0].get<double>(), e[1].get<int>(), static_cast<forest::Outcome>(e[2].get<int>())});
+      if (env.done()) actions.fail("does not replay");
     }
-  } catch (const nlohmann::json::exception& e) {
-    throw ConfigError(origin + ": malformed PPO checkpoint: " + e.what());
+  m.recent.clear();
+  const JsonReader recent = in["recent"];
+  if (!recent.json().is_array() || recent.json().size() > kRecentEpisodes)
+    recent.fail("expected an array of at most " + std::to_string(kRecentEpisodes) + " episodes");
+  for (std::size_t i = 0; i < recent.json().size(); ++i) {
+    // [return, length, outcome]: a finished episode ended in a collision, the goal or truncation.
+    const JsonReader episode = recent.at(i);
+    if (episode.array_size() != 3) episode.fail("expected [return, length, outcome 1..3]");
+    const double ret = episode.at(0).real();
+    if (!std::isfinite(ret)) episode.at(0).fail("the return must be finite" + episode.at(0).got());
+    const auto length = static_cast<int>(episode.at(1).integer(0, 1 << 30));
+    const auto outcome = static_cast<forest::Outcome>(
+        episode.at(2).integer(static_cast<int>(forest::Outcome::Collision),
+                              static_cast<int>(forest::Outcome::Truncated)));
+    m.recent.push_back({ret, length, outcome});
   }
 }
 

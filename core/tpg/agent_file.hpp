@@ -8,6 +8,10 @@
 
 #include "core/tpg/agent.hpp"
 
+namespace tpgx {
+class JsonReader;
+}
+
 namespace tpgx::tpg {
 
 inline constexpr int kAgentFormatVersion = 1;
@@ -17,6 +21,9 @@ inline constexpr const char* kAgentFormatName = "tpg-explain-agent";
 nlohmann::json agent_to_json(const Agent& agent);
 // Parses and validates; `origin` names the file in errors (tpgx::ConfigError).
 Agent agent_from_json(const nlohmann::json& doc, const std::string& origin);
+// The same for an agent inside another document (a checkpoint's population): errors name the
+// full field path ("population.graph.nb_registers").
+Agent agent_from_json(const JsonReader& in);
 
 // SHA-256 over the canonical JSON of the graph and provenance (what content_hash holds).
 std::string agent_hash(const Agent& agent);

@@ -9,6 +9,7 @@ add_custom_target(tpgx_build_info
 add_library(tpgx_util STATIC
   atomic_file.cpp
   json_config.cpp
+  json_reader.cpp
   csv.cpp
   sha256.cpp
   cbor_file.cpp

@@ -67,21 +67,40 @@ void JsonFields::read(const char* key, double& out, double min, double max) {
   out = x;
 }
 
-void JsonFields::read(const char* key, int& out, int min, int max) {
-  const nlohmann::json* v = find(key);
-  if (!v) return;
-  if (!v->is_number_integer()) fail(key, "expected an integer, got " + v->dump());
+int JsonFields::integer_in(const nlohmann::json& v, const std::string& key, int min,
+                           int max) const {
+  if (!v.is_number_integer()) fail(key, "expected an integer, got " + v.dump());
   // An unsigned value above INT64_MAX would read as a negative one: report it as written.
-  if (v->is_number_unsigned() && v->get<std::uint64_t>() > static_cast<std::uint64_t>(max)) {
-    fail(key, "value " + std::to_string(v->get<std::uint64_t>()) + " is outside [" +
+  if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(max)) {
+    fail(key, "value " + std::to_string(v.get<std::uint64_t>()) + " is outside [" +
                   std::to_string(min) + ", " + std::to_string(max) + "]");
   }
-  const long long x = v->get<long long>();
+  const long long x = v.get<long long>();
   if (x < min || x > max) {
     fail(key, "value " + std::to_string(x) + " is outside [" + std::to_string(min) + ", " +
                   std::to_string(max) + "]");
   }
-  out = static_cast<int>(x);
+  return static_cast<int>(x);
+}
+
+void JsonFields::read(const char* key, int& out, int min, int max) {
+  const nlohmann::json* v = find(key);
+  if (!v) return;
+  out = integer_in(*v, key, min, max);
+}
+
+void JsonFields::read(const char* key, std::vector<int>& out, std::size_t min_size,
+                      std::size_t max_size, int min, int max) {
+  const nlohmann::json* v = find(key);
+  if (!v) return;
+  if (!v->is_array() || v->size() < min_size || v->size() > max_size)
+    fail(key, "expected an array of " + std::to_string(min_size) + " to " +
+                  std::to_string(max_size) + " integers, got " + v->dump());
+  std::vector<int> values;
+  for (std::size_t i = 0; i < v->size(); ++i)
+    values.push_back(
+        integer_in((*v)[i], std::string(key) + "[" + std::to_string(i) + "]", min, max));
+  out = std::move(values);
 }
 
 void JsonFields::read(const char* key, std::uint64_t& out) {

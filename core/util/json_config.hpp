@@ -1,12 +1,15 @@
 #pragma once
 // Reading configuration structs from JSON: every field has a default, a type check and a range
 // check, unknown keys are errors, and every error names the file and the dotted field path.
+// Documents without defaults (agents, traces, models, checkpoints) read through JsonReader
+// (json_reader.hpp) instead; both give the message "FILE: field 'a.b': reason".
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace tpgx {
 
@@ -36,6 +39,9 @@ class JsonFields {
   void read(const char* key, std::uint64_t& out);
   void read(const char* key, bool& out);
   void read(const char* key, std::string& out);
+  // An array of [min_size, max_size] integers, each in [min, max].
+  void read(const char* key, std::vector<int>& out, std::size_t min_size, std::size_t max_size,
+            int min, int max);
   // A nested object; returns a reader for it (or for an empty object when absent).
   JsonFields object(const char* key);
   bool has(const char* key) const;
@@ -47,6 +53,7 @@ class JsonFields {
 
  private:
   const nlohmann::json* find(const char* key);
+  int integer_in(const nlohmann::json& v, const std::string& key, int min, int max) const;
   nlohmann::json object_;
   std::string origin_;
   std::string prefix_;

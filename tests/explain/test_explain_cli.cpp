@@ -13,8 +13,8 @@
 #include "core/tpg/agent_file.hpp"
 #include "core/util/atomic_file.hpp"
 #include "core/util/json_config.hpp"
+#include "core/util/json_reader.hpp"
 #include "explain/answer.hpp"
-#include "explain/json_values.hpp"
 #include "explain/trace_json.hpp"
 #include "tests/explain/explain_testing.hpp"
 

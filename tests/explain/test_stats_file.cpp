@@ -81,7 +81,7 @@ TEST(StatsFile, EveryDisagreementNamesTheField) {
                 d["edges"][0]["edge"] = 1000;
               }).starts_with("s.json: field 'edges[0].edge': must be in [0, "));
   EXPECT_EQ(changed([](auto& d) { d["edges"][0]["wins"] = -3; }),
-            "s.json: field 'edges[0].wins': expected a non-negative integer");
+            "s.json: field 'edges[0].wins': expected a non-negative integer, got -3");
   EXPECT_EQ(changed([](auto& d) { d["edges"] = 5; }), "s.json: field 'edges': expected an array");
   EXPECT_EQ(error_of(nlohmann::json::array(), w.agent),
             "s.json: field '(document)': expected an object");

@@ -66,9 +66,9 @@ TEST(PpoConfig, ErrorsNameFileAndField) {
                 .find("field 'activation': 'gelu' is not one of 'relu', 'tanh'"),
             std::string::npos);
   EXPECT_NE(config_error({{"observation", "feet"}}).find("field 'observation'"), std::string::npos);
-  EXPECT_NE(
-      config_error({{"net_arch", {{"pi", {64, 0}}}}}).find("field 'net_arch.pi': layer width 0"),
-      std::string::npos);
+  EXPECT_NE(config_error({{"net_arch", {{"pi", {64, 0}}}}})
+                .find("field 'net_arch.pi[1]': value 0 is outside [1, 4096]"),
+            std::string::npos);
   EXPECT_NE(config_error({{"net_arch", {{"qf", {64}}}}}).find("field 'net_arch.qf': unknown key"),
             std::string::npos);
   EXPECT_NE(
@@ -105,6 +105,19 @@ TEST(PpoModel, FileRoundTripIsExact) {
   EXPECT_LT(std::filesystem::file_size(dir / "a.json"), 1u << 20);
 }
 
+// Every bundled PPO model loads and writes back to the same bytes.
+TEST(PpoModel, BundledModelsRewriteByteForByte) {
+  int models = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(
+           std::filesystem::path(TPGX_SOURCE_DIR) / "examples" / "agents")) {
+    if (!is_model_file(entry.path())) continue;
+    SCOPED_TRACE(entry.path().string());
+    EXPECT_EQ(model_to_json(load_model(entry.path())).dump(1) + "\n", read_file(entry.path()));
+    ++models;
+  }
+  EXPECT_GE(models, 3);
+}
+
 TEST(PpoModel, LoaderErrorsAreClear) {
   const auto dir = testing::scratch_dir();
   const PpoModel m(PpoConfig{}, testing::static50(), 1);
@@ -130,11 +143,15 @@ TEST(PpoModel, LoaderErrorsAreClear) {
             std::string::npos);
   j = good;
   j["network"]["value"]["layers"][2]["bias"][0] = "x";
-  EXPECT_NE(error(j).find("field 'network.value.layers[2].bias': expected a number"),
+  EXPECT_NE(error(j).find("field 'network.value.layers[2].bias[0]': expected a number, got \"x\""),
             std::string::npos);
   j = good;
   j["config"]["net_arch"]["pi"] = {32, 32};
   EXPECT_NE(error(j).find("field 'network.policy.sizes': expected [72,32,32,40]"),
+            std::string::npos);
+  j = good;
+  j["provenance"]["updates"] = "3";
+  EXPECT_NE(error(j).find("m.json: field 'provenance.updates': expected an integer, got \"3\""),
             std::string::npos);
   j = good;
   j["provenance"].erase("seed");

@@ -149,6 +149,16 @@ TEST(BadInputs, AgentNumbersThatDoNotFitAreReportedAsWritten) {
       {"2^64 - 1 registers", [](json& j) { j["nb_registers"] = UINT64_MAX; },
        "18446744073709551615"},
       {"2^63 constants", [](json& j) { j["nb_constants"] = 1ULL << 63; }, "9223372036854775808"},
+      // Wrong types name the value's full path.
+      {"a label that is a number", [](json& j) { j["actions"][0]["label"] = 5; },
+       "field 'actions[0].label': expected a string"},
+      {"a constant that is a string", [](json& j) { j["programs"][0]["constants"][2] = "1"; },
+       "field 'programs[0].constants[2]': expected a number"},
+      {"an instruction name that is a number", [](json& j) { j["instruction_set"][1] = 3; },
+       "field 'instruction_set[1]': expected a string"},
+      {"an edge's program that is a string",
+       [](json& j) { j["teams"][0]["edges"][0]["program"] = "0"; },
+       "field 'teams[0].edges[0].program': expected an integer"},
   };
   expect_rows_refused<json>(rows, valid, dir / "agent.json", as_json_text,
                             [](const fs::path& f) { (void)tpg::load_agent(f); });
@@ -237,6 +247,26 @@ TEST(BadInputs, DamagedTpgCheckpointsAreRefused) {
        "validation.best_score"},
       {"graph damaged", [](json& j) { j["population"]["graph"]["nb_registers"] = UINT64_MAX; },
        "population.graph"},
+      // Wrong types name the value's full path, inside the population's graph too.
+      {"generation a string", [](json& j) { j["generation"] = "3"; },
+       "field 'generation': expected an integer"},
+      {"best_score a string", [](json& j) { j["best_score"] = "1"; },
+       "field 'best_score': expected a number"},
+      {"team uid a string", [](json& j) { j["population"]["teams"][0][0] = "1"; },
+       "field 'population.teams[0][0]': expected a non-negative integer"},
+      {"graph label a number", [](json& j) { j["population"]["graph"]["actions"][0]["label"] = 1; },
+       "field 'population.graph.actions[0].label': expected a string"},
+      {"archived observation value a string",
+       [](json& j) { j["archive"]["observations"][0][0] = "0.5"; },
+       "field 'archive.observations[0][0]': expected a number"},
+      {"validation record uid a string",
+       [](json& j) { j["validation"]["best_record"]["uid"] = "1"; },
+       "field 'validation.best_record.uid': expected a non-negative integer"},
+      {"validation score pair of three",
+       [](json& j) {
+         j["validation"]["scores"] = {{1, 2, 3}};
+       },
+       "field 'validation.scores[0]'"},
   };
   expect_rows_refused<json>(rows, valid, dir / "damaged.cbor", as_cbor, [](const fs::path& f) {
     tpg::Trainer t(tiny_tpg_setup());
@@ -245,6 +275,17 @@ TEST(BadInputs, DamagedTpgCheckpointsAreRefused) {
   // The undamaged checkpoint still resumes.
   tpg::Trainer t(tiny_tpg_setup());
   EXPECT_NO_THROW(t.load_checkpoint(good));
+  // `select` opens a checkpoint without a trainer: the header it reads is checked as well.
+  const std::vector<Row<json>> select_rows = {
+      {"generation a string", [](json& j) { j["generation"] = "2"; },
+       "field 'generation': expected an integer"},
+      {"run_seed missing", [](json& j) { j.erase("run_seed"); }, "field 'run_seed': missing"},
+      {"team record of two", [](json& j) { j["population"]["teams"][0].erase(2); },
+       "field 'population.teams[0]'"},
+  };
+  expect_rows_refused<json>(select_rows, valid, dir / "damaged.cbor", as_cbor,
+                            [](const fs::path& f) { (void)tpg::read_checkpoint_contents(f); });
+  EXPECT_NO_THROW((void)tpg::read_checkpoint_contents(good));
 }
 
 TEST(BadInputs, DeeplyNestedCheckpointIsRefusedOnLoad) {
@@ -291,6 +332,22 @@ TEST(BadInputs, DamagedPpoCheckpointsAreRefused) {
        "recent"},
       {"updates -1", [](json& j) { j["updates"] = -1; }, "updates"},
       {"episodes 2^63", [](json& j) { j["episodes"] = 1ULL << 63; }, "episodes"},
+      // Wrong types name the value's full path.
+      {"seed a string", [](json& j) { j["seed"] = "3"; },
+       "field 'seed': expected a non-negative integer"},
+      {"a weight that is a string", [](json& j) { j["policy"][4] = "0.5"; },
+       "field 'policy[4]': expected a number"},
+      {"an environment's episode count a string", [](json& j) { j["envs"][0]["episodes"] = "0"; },
+       "field 'envs[0].episodes': expected a non-negative integer"},
+      {"a replayed action that is a string",
+       [](json& j) { j["envs"][0]["actions"] = json::array({"1"}); },
+       "field 'envs[0].actions[0]': expected an integer"},
+      {"a recent episode's length a string",
+       [](json& j) {
+         j["recent"] = json::array({{1.0, "10", 1}});
+       },
+       "field 'recent[0][1]': expected an integer"},
+      {"format missing", [](json& j) { j.erase("format"); }, "field 'format': missing"},
   };
   expect_rows_refused<json>(rows, valid, dir / "damaged.cbor", as_cbor, [&](const fs::path& f) {
     ppo::PpoTrainer t(setup);

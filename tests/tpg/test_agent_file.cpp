@@ -5,6 +5,7 @@
 
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/evolution/population.hpp"
+#include "core/util/atomic_file.hpp"
 #include "core/util/json_config.hpp"
 
 namespace tpgx::tpg {
@@ -45,6 +46,21 @@ TEST(AgentFile, RoundTripIsExactAndTextDeterministic) {
   EXPECT_EQ(agent_file_text(a), agent_file_text(b));
   EXPECT_EQ(agent_hash(a), agent_hash(b));
   std::filesystem::remove_all(dir);
+}
+
+// Every bundled agent loads and writes back to the same bytes (the loader reads every field the
+// writer writes, and nothing else).
+TEST(AgentFile, BundledAgentsRewriteByteForByte) {
+  int agents = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(
+           std::filesystem::path(TPGX_SOURCE_DIR) / "examples" / "agents")) {
+    const std::string text = read_file(entry.path());
+    if (text.find("\"tpg-explain-agent\"") == std::string::npos) continue;  // PPO models
+    SCOPED_TRACE(entry.path().string());
+    EXPECT_EQ(agent_file_text(load_agent(entry.path())), text);
+    ++agents;
+  }
+  EXPECT_GE(agents, 3);
 }
 
 TEST(AgentFile, DamageIsReportedNotCrashed) {

@@ -15,8 +15,8 @@
 #include "core/util/atomic_file.hpp"
 #include "core/util/csv.hpp"
 #include "core/util/json_config.hpp"
+#include "core/util/json_reader.hpp"
 #include "explain/episode.hpp"
-#include "explain/json_values.hpp"
 #include "explain/ppo_trace.hpp"
 #include "explain/robustness.hpp"
 #include "testkit/synthetic_agent.hpp"
@@ -137,7 +137,7 @@ void expect_data_matches_trace(const json& data, const explain::EpisodeTrace& tr
         const json& program = data["programs"][std::to_string(trace_edges[e].program)];
         double bid = 0;
         if (!program[3].is_null()) {
-          bid = explain::JsonReader(program[3], "constant").number();
+          bid = JsonReader(program[3], "constant").number();
         } else if (bid_of.count(trace_edges[e].program)) {
           bid = bid_of[trace_edges[e].program];
         } else {

@@ -105,52 +105,39 @@ nlohmann::json Archive::to_json() const {
   return {{"capacity", capacity_}, {"observations", observations_}, {"records", records}};
 }
 
-Archive Archive::from_json(const nlohmann::json& j, const std::string& origin, std::size_t capacity,
-                           int observation_size) {
-  const auto fail = [&origin](const std::string& field, const std::string& reason) {
-    throw ConfigError(origin + ": field 'archive." + field + "': " + reason);
-  };
-  const auto at = [&](const char* key) -> const nlohmann::json& {
-    if (!j.is_object() || !j.contains(key)) fail(key, "missing");
-    return j[key];
-  };
-  const nlohmann::json& saved_capacity = at("capacity");
-  if (!saved_capacity.is_number_unsigned() || saved_capacity.get<std::uint64_t>() != capacity)
-    fail("capacity",
-         "expected " + std::to_string(capacity) + " (archiveSize), got " + saved_capacity.dump());
+Archive Archive::from_json(const JsonReader& in, std::size_t capacity, int observation_size) {
+  const JsonReader saved_capacity = in["capacity"];
+  if (!saved_capacity.json().is_number_unsigned() ||
+      saved_capacity.json().get<std::uint64_t>() != capacity)
+    saved_capacity.fail("expected " + std::to_string(capacity) + " (archiveSize)" +
+                        saved_capacity.got());
   Archive a(capacity);
-  const nlohmann::json& observations = at("observations");
-  if (!observations.is_array()) fail("observations", "expected an array");
-  for (std::size_t i = 0; i < observations.size(); ++i) {
-    const nlohmann::json& obs = observations[i];
-    const std::string field = "observations[" + std::to_string(i) + "]";
-    if (!obs.is_array() || obs.size() != static_cast<std::size_t>(observation_size))
-      fail(field,
-           "expected " + std::to_string(observation_size) + " numbers (the observation size)");
+  const JsonReader observations = in["observations"];
+  for (std::size_t i = 0, n = observations.array_size(); i < n; ++i) {
+    const JsonReader obs = observations.at(i);
+    if (!obs.json().is_array() || obs.json().size() != static_cast<std::size_t>(observation_size))
+      obs.fail("expected " + std::to_string(observation_size) + " numbers (the observation size)");
     std::vector<double> values;
-    values.reserve(obs.size());
-    for (const nlohmann::json& x : obs) {
-      if (!x.is_number()) fail(field, "expected numbers, got " + x.dump());
-      values.push_back(x.get<double>());
-    }
+    values.reserve(obs.json().size());
+    for (std::size_t k = 0; k < obs.json().size(); ++k) values.push_back(obs.at(k).real());
     a.observations_.push_back(std::move(values));
   }
-  const nlohmann::json& records = at("records");
-  if (!records.is_array() || records.size() > capacity)
-    fail("records", "expected an array of at most " + std::to_string(capacity) + " records");
-  for (std::size_t i = 0; i < records.size(); ++i) {
-    const nlohmann::json& r = records[i];
-    const std::string field = "records[" + std::to_string(i) + "]";
-    if (!r.is_array() || r.size() != 3 || !r[0].is_number_unsigned() ||
-        !r[1].is_number_unsigned() || !r[2].is_number_unsigned())
-      fail(field, "expected [observation, program uid, bid bits], got " + r.dump());
-    if (r[0].get<std::uint64_t>() >= a.observations_.size())
-      fail(field, "observation " + r[0].dump() + " is not below the " +
-                      std::to_string(a.observations_.size()) + " archived observations");
+  const JsonReader records = in["records"];
+  if (!records.json().is_array() || records.json().size() > capacity)
+    records.fail("expected an array of at most " + std::to_string(capacity) + " records");
+  for (std::size_t i = 0; i < records.json().size(); ++i) {
+    const JsonReader r = records.at(i);
+    const nlohmann::json& v = r.json();
+    if (!v.is_array() || v.size() != 3 || !v[0].is_number_unsigned() ||
+        !v[1].is_number_unsigned() || !v[2].is_number_unsigned())
+      r.fail("expected [observation, program uid, bid bits]" + r.got());
+    if (v[0].get<std::uint64_t>() >= a.observations_.size())
+      r.at(0).fail("observation " + v[0].dump() + " is not below the " +
+                   std::to_string(a.observations_.size()) + " archived observations");
     ArchiveRecord rec;
-    rec.observation = r[0].get<std::uint32_t>();
-    rec.program_uid = r[1].get<std::uint64_t>();
-    const std::uint64_t bits = r[2].get<std::uint64_t>();
+    rec.observation = v[0].get<std::uint32_t>();
+    rec.program_uid = v[1].get<std::uint64_t>();
+    const std::uint64_t bits = v[2].get<std::uint64_t>();
     std::memcpy(&rec.bid, &bits, sizeof bits);
     a.records_.push_back(rec);
   }

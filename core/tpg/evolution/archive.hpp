@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/tpg/agent.hpp"
+#include "core/util/json_reader.hpp"
 
 namespace tpgx::tpg {
 
@@ -43,9 +44,8 @@ class Archive {
   nlohmann::json to_json() const;
   // Checks every field against the run (capacity = archiveSize, observations of the
   // environment's size, record indices in range); throws tpgx::ConfigError
-  // "ORIGIN: field 'archive.FIELD': reason".
-  static Archive from_json(const nlohmann::json& j, const std::string& origin, std::size_t capacity,
-                           int observation_size);
+  // "ORIGIN: field 'archive.FIELD': reason"; `in` is the archive object.
+  static Archive from_json(const JsonReader& in, std::size_t capacity, int observation_size);
 
  private:
   std::size_t capacity_;

@@ -7,6 +7,7 @@
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/evolution/gegelati_population.hpp"
 #include "core/util/json_config.hpp"
+#include "core/util/json_reader.hpp"
 
 namespace tpgx::tpg {
 
@@ -152,68 +153,49 @@ nlohmann::json Population::to_json() const {
 namespace {
 // A checkpoint's population is checked as the agent loader checks an agent: every array parallel
 // to the graph has its length, every uid is unique and below next_uid, every record is sane.
-struct PopulationReader {
-  const std::string& origin;
-  [[noreturn]] void fail(const std::string& field, const std::string& reason) const {
-    throw ConfigError(origin + ": field 'population." + field + "': " + reason);
+std::vector<TeamRecord> read_records(const JsonReader& list, std::size_t expected,
+                                     const char* one_per) {
+  if (!list.json().is_array() || list.json().size() != expected)
+    list.fail("expected an array of " + std::to_string(expected) + " records (one per " + one_per +
+              " of the graph)");
+  std::vector<TeamRecord> out;
+  out.reserve(expected);
+  for (std::size_t i = 0; i < expected; ++i) {
+    const JsonReader r = list.at(i);
+    if (!r.json().is_array() || r.json().size() != 3)
+      r.fail("expected [uid, score_sum, evaluations]" + r.got());
+    const JsonReader sum = r.at(1);
+    const double score_sum = sum.real();
+    if (!std::isfinite(score_sum)) sum.fail("score_sum must be a finite number" + sum.got());
+    out.push_back({r.at(0).uint64(), score_sum, static_cast<int>(r.at(2).integer(0, 1 << 30))});
   }
-  const nlohmann::json& at(const nlohmann::json& j, const char* key) const {
-    const auto it = j.find(key);
-    if (it == j.end()) fail(key, "missing");
-    return *it;
-  }
-  std::uint64_t uid(const nlohmann::json& v, const std::string& field) const {
-    if (!v.is_number_unsigned()) fail(field, "expected a non-negative integer, got " + v.dump());
-    return v.get<std::uint64_t>();
-  }
-  std::vector<TeamRecord> records(const nlohmann::json& j, const char* key,
-                                  std::size_t expected) const {
-    const nlohmann::json& list = at(j, key);
-    if (!list.is_array() || list.size() != expected)
-      fail(key, "expected an array of " + std::to_string(expected) + " records (one per " +
-                    (std::string(key) == "teams" ? "team" : "action") + " of the graph)");
-    std::vector<TeamRecord> out;
-    out.reserve(expected);
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const nlohmann::json& r = list[i];
-      const std::string field = std::string(key) + "[" + std::to_string(i) + "]";
-      if (!r.is_array() || r.size() != 3)
-        fail(field, "expected [uid, score_sum, evaluations], got " + r.dump());
-      if (!r[1].is_number() || !std::isfinite(r[1].get<double>()))
-        fail(field, "score_sum must be a finite number, got " + r[1].dump());
-      if (!r[2].is_number_unsigned() || r[2].get<std::uint64_t>() > (1U << 30))
-        fail(field, "evaluations must be an integer in [0, 2^30], got " + r[2].dump());
-      out.push_back({uid(r[0], field), r[1].get<double>(), r[2].get<int>()});
-    }
-    return out;
-  }
-};
+  return out;
+}
 }  // namespace
 
-Population Population::from_json(const nlohmann::json& j, const std::string& origin) {
-  const PopulationReader in{origin};
-  if (!j.is_object()) throw ConfigError(origin + ": field 'population': expected an object");
+Population Population::from_json(const JsonReader& in) {
+  in.expect_object();
   Population p;
-  p.graph = agent_from_json(in.at(j, "graph"), origin + ": field 'population.graph'");
-  p.teams = in.records(j, "teams", p.graph.teams.size());
-  const nlohmann::json& program_uids = in.at(j, "program_uids");
-  if (!program_uids.is_array() || program_uids.size() != p.graph.programs.size())
-    in.fail("program_uids", "expected an array of " + std::to_string(p.graph.programs.size()) +
-                                " uids (one per program of the graph)");
-  for (std::size_t i = 0; i < program_uids.size(); ++i)
-    p.program_uids.push_back(in.uid(program_uids[i], "program_uids[" + std::to_string(i) + "]"));
-  if (j.contains("action_records"))
-    p.action_records = in.records(j, "action_records", p.graph.actions.size());
-  p.next_uid = in.uid(in.at(j, "next_uid"), "next_uid");
-  if (p.next_uid == 0) in.fail("next_uid", "must be at least 1 (uids start at 1)");
+  p.graph = agent_from_json(in["graph"]);
+  p.teams = read_records(in["teams"], p.graph.teams.size(), "team");
+  const JsonReader program_uids = in["program_uids"];
+  if (!program_uids.json().is_array() || program_uids.json().size() != p.graph.programs.size())
+    program_uids.fail("expected an array of " + std::to_string(p.graph.programs.size()) +
+                      " uids (one per program of the graph)");
+  for (std::size_t i = 0; i < p.graph.programs.size(); ++i)
+    p.program_uids.push_back(program_uids.at(i).uint64());
+  if (in.has("action_records"))
+    p.action_records = read_records(in["action_records"], p.graph.actions.size(), "action");
+  p.next_uid = in["next_uid"].uint64();
+  if (p.next_uid == 0) in["next_uid"].fail("must be at least 1 (uids start at 1)");
   // Teams and action vertices share one uid space (scores are looked up by uid), programs
   // another; every uid was handed out before next_uid.
   std::set<std::uint64_t> vertices, programs;
   const auto check = [&](std::set<std::uint64_t>& seen, std::uint64_t uid, const char* field) {
     if (uid == 0 || uid >= p.next_uid)
-      in.fail(field, "uid " + std::to_string(uid) +
-                         " is not in [1, next_uid = " + std::to_string(p.next_uid) + ")");
-    if (!seen.insert(uid).second) in.fail(field, "uid " + std::to_string(uid) + " appears twice");
+      in[field].fail("uid " + std::to_string(uid) +
+                     " is not in [1, next_uid = " + std::to_string(p.next_uid) + ")");
+    if (!seen.insert(uid).second) in[field].fail("uid " + std::to_string(uid) + " appears twice");
   };
   for (const TeamRecord& r : p.teams) check(vertices, r.uid, "teams");
   for (const TeamRecord& r : p.action_records) check(vertices, r.uid, "action_records");

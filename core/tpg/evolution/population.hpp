@@ -13,6 +13,7 @@
 #include "core/tpg/evolution/archive.hpp"
 #include "core/tpg/evolution/params.hpp"
 #include "core/tpg/evolution/program_mutation.hpp"
+#include "core/util/json_reader.hpp"
 #include "core/util/rng.hpp"
 
 namespace tpgx::tpg {
@@ -54,7 +55,8 @@ struct Population {
   nlohmann::json to_json() const;
   // Checks every field (parallel array sizes, unique uids below next_uid, finite scores); throws
   // tpgx::ConfigError "ORIGIN: field 'population.FIELD': reason".
-  static Population from_json(const nlohmann::json& j, const std::string& origin);
+  // `in` is the population object (errors name "population.teams[3]" and so on).
+  static Population from_json(const JsonReader& in);
 };
 
 // GEGELATI's initial graph: initNbRoots teams of 2..maxInitOutgoingEdges edges, each with a new

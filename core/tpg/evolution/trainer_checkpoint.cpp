@@ -8,6 +8,7 @@
 #include "core/tpg/evolution/trainer.hpp"
 #include "core/util/cbor_file.hpp"
 #include "core/util/json_config.hpp"
+#include "core/util/json_reader.hpp"
 
 namespace tpgx::tpg {
 
@@ -20,42 +21,20 @@ namespace {
 nlohmann::json team_record_to_json(const TeamRecord& rec) {
   return {{"uid", rec.uid}, {"score_sum", rec.score_sum}, {"evaluations", rec.evaluations}};
 }
-// The header's scalar fields, each checked: errors name the file and the field.
-struct HeaderReader {
-  const std::string& origin;
-  [[noreturn]] void fail(const std::string& field, const std::string& reason) const {
-    throw ConfigError(origin + ": field '" + field + "': " + reason);
-  }
-  const nlohmann::json& at(const nlohmann::json& o, const char* key,
-                           const std::string& field) const {
-    if (!o.is_object() || !o.contains(key)) fail(field, "missing");
-    return o[key];
-  }
-  int integer(const nlohmann::json& v, const std::string& field, int min, int max) const {
-    if (!v.is_number_integer() || (v.is_number_unsigned() && v.get<std::uint64_t>() > 1U << 31) ||
-        v.get<std::int64_t>() < min || v.get<std::int64_t>() > max)
-      fail(field, "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) +
-                      "], got " + v.dump());
-    return v.get<int>();
-  }
-  std::uint64_t uid(const nlohmann::json& v, const std::string& field) const {
-    if (!v.is_number_unsigned()) fail(field, "expected a non-negative integer, got " + v.dump());
-    return v.get<std::uint64_t>();
-  }
-  // Scores are finite, or -1e300 before anything was scored; never NaN.
-  double score(const nlohmann::json& v, const std::string& field) const {
-    if (!v.is_number() || std::isnan(v.get<double>()))
-      fail(field, "expected a number, got " + v.dump());
-    return v.get<double>();
-  }
-};
+// Scores are finite, or -1e300 before anything was scored; never NaN.
+double read_score(const JsonReader& v) {
+  const double x = v.real();
+  if (std::isnan(x)) v.fail("expected a number" + v.got());
+  return x;
+}
 
-TeamRecord team_record_from_json(const HeaderReader& in, const nlohmann::json& j,
-                                 const std::string& field) {
-  const double sum = in.score(in.at(j, "score_sum", field + ".score_sum"), field + ".score_sum");
-  return {in.uid(in.at(j, "uid", field + ".uid"), field + ".uid"), sum,
-          in.integer(in.at(j, "evaluations", field + ".evaluations"), field + ".evaluations", 0,
-                     1 << 30)};
+int read_int(const JsonReader& v, int min, int max) {
+  return static_cast<int>(v.integer(min, max));
+}
+
+TeamRecord team_record_from_json(const JsonReader& in) {
+  const double sum = read_score(in["score_sum"]);
+  return {in["uid"].uint64(), sum, read_int(in["evaluations"], 0, 1 << 30)};
 }
 }  // namespace
 
@@ -86,9 +65,9 @@ namespace {
 // for more generations, and a curriculum stage may run its own number). A curriculum start also
 // ignores the validation settings: they choose which root is kept, never how the population
 // evolves.
-void check_same_params(const nlohmann::json& j, const TrainParams& wanted_params,
-                       const std::string& origin, bool ignore_validation = false) {
-  nlohmann::json saved = j.at("params"), wanted = train_params_to_json(wanted_params);
+void check_same_params(const JsonReader& in, const TrainParams& wanted_params,
+                       bool ignore_validation = false) {
+  nlohmann::json saved = in["params"].json(), wanted = train_params_to_json(wanted_params);
   std::vector<const char*> ignored = {"nbGenerations"};
   if (ignore_validation)
     ignored.insert(ignored.end(),
@@ -97,9 +76,7 @@ void check_same_params(const nlohmann::json& j, const TrainParams& wanted_params
     saved.erase(key);
     wanted.erase(key);
   }
-  if (saved != wanted)
-    throw ConfigError(origin +
-                      ": field 'params': the checkpoint was written with other parameters");
+  if (saved != wanted) in["params"].fail("the checkpoint was written with other parameters");
 }
 
 nlohmann::json read_checkpoint(const std::string& origin) {
@@ -115,65 +92,50 @@ nlohmann::json read_checkpoint(const std::string& origin) {
 CheckpointContents read_checkpoint_contents(const std::filesystem::path& path) {
   const std::string origin = path.string();
   nlohmann::json j = read_checkpoint(origin);
-  try {
-    CheckpointContents c{Population::from_json(j.at("population"), origin), std::move(j)};
-    c.header.erase("population");
-    c.header.erase("archive");
-    return c;
-  } catch (const nlohmann::json::exception& e) {
-    throw ConfigError(origin + ": damaged checkpoint: " + e.what());
-  }
+  const JsonReader in(j, origin);
+  // What `select` and run_provenance read from the header must be there.
+  for (const char* key : {"run_seed", "params", "environment"}) (void)in[key];
+  (void)in["generation"].integer(0, 1 << 30);
+  Population population = Population::from_json(in["population"]);
+  CheckpointContents c{std::move(population), std::move(j)};
+  c.header.erase("population");
+  c.header.erase("archive");
+  return c;
 }
 
 void Trainer::load_checkpoint(const std::filesystem::path& path) {
   const std::string origin = path.string();
   const nlohmann::json j = read_checkpoint(origin);
-  try {
-    if (j.at("run_seed") != setup_.run_seed)
-      throw ConfigError(origin +
-                        ": field 'run_seed': the checkpoint was written with another --seed");
-    check_same_params(j, setup_.params, origin);
-    if (j.at("environment") != setup_.environment_description)
-      throw ConfigError(
-          origin + ": field 'environment': the checkpoint was written for another environment");
-    const HeaderReader in{origin};
-    population_ = Population::from_json(in.at(j, "population", "population"), origin);
-    archive_ = Archive::from_json(in.at(j, "archive", "archive"), origin,
-                                  static_cast<std::size_t>(setup_.params.archiveSize),
-                                  population_.graph.observation_size);
-    constexpr int kMaxGeneration = 1 << 30;
-    generation_ = in.integer(in.at(j, "generation", "generation"), "generation", 0, kMaxGeneration);
-    best_uid_ = in.uid(in.at(j, "best_uid", "best_uid"), "best_uid");
-    best_score_ = in.score(in.at(j, "best_score", "best_score"), "best_score");
-    best_generation_ = in.integer(in.at(j, "best_generation", "best_generation"), "best_generation",
-                                  -1, generation_);
-    initial_population_ =
-        j.contains("initial_population") ? j["initial_population"] : nlohmann::json();
-    if (setup_.params.doValidation) {
-      const nlohmann::json& v = in.at(j, "validation", "validation");
-      validation_scores_.clear();
-      const nlohmann::json& scores = in.at(v, "scores", "validation.scores");
-      if (!scores.is_array()) in.fail("validation.scores", "expected an array");
-      for (const auto& entry : scores) {
-        if (!entry.is_array() || entry.size() != 2)
-          in.fail("validation.scores", "expected [uid, score] pairs, got " + entry.dump());
-        validation_scores_[in.uid(entry[0], "validation.scores")] =
-            in.score(entry[1], "validation.scores");
-      }
-      validated_best_score_ =
-          in.score(in.at(v, "best_score", "validation.best_score"), "validation.best_score");
-      validated_best_generation_ =
-          in.integer(in.at(v, "best_generation", "validation.best_generation"),
-                     "validation.best_generation", -1, generation_);
-      validated_best_record_ = team_record_from_json(
-          in, in.at(v, "best_record", "validation.best_record"), "validation.best_record");
-      validated_best_.reset();
-      const nlohmann::json& policy = in.at(v, "best_policy", "validation.best_policy");
-      if (!policy.is_null())
-        validated_best_ = agent_from_json(policy, origin + ": field 'validation.best_policy'");
+  const JsonReader in(j, origin);
+  if (in["run_seed"].json() != setup_.run_seed)
+    in["run_seed"].fail("the checkpoint was written with another --seed");
+  check_same_params(in, setup_.params);
+  if (in["environment"].json() != setup_.environment_description)
+    in["environment"].fail("the checkpoint was written for another environment");
+  population_ = Population::from_json(in["population"]);
+  archive_ = Archive::from_json(in["archive"], static_cast<std::size_t>(setup_.params.archiveSize),
+                                population_.graph.observation_size);
+  constexpr int kMaxGeneration = 1 << 30;
+  generation_ = read_int(in["generation"], 0, kMaxGeneration);
+  best_uid_ = in["best_uid"].uint64();
+  best_score_ = read_score(in["best_score"]);
+  best_generation_ = read_int(in["best_generation"], -1, generation_);
+  initial_population_ = in.has("initial_population") ? j["initial_population"] : nlohmann::json();
+  if (setup_.params.doValidation) {
+    const JsonReader v = in["validation"];
+    validation_scores_.clear();
+    const JsonReader scores = v["scores"];
+    for (std::size_t i = 0, n = scores.array_size(); i < n; ++i) {
+      const JsonReader entry = scores.at(i);
+      if (entry.array_size() != 2) entry.fail("expected a [uid, score] pair" + entry.got());
+      validation_scores_[entry.at(0).uint64()] = read_score(entry.at(1));
     }
-  } catch (const nlohmann::json::exception& e) {
-    throw ConfigError(origin + ": damaged checkpoint: " + e.what());
+    validated_best_score_ = read_score(v["best_score"]);
+    validated_best_generation_ = read_int(v["best_generation"], -1, generation_);
+    validated_best_record_ = team_record_from_json(v["best_record"]);
+    validated_best_.reset();
+    const JsonReader policy = v["best_policy"];
+    if (!policy.json().is_null()) validated_best_ = agent_from_json(policy);
   }
 }
 
@@ -190,29 +152,26 @@ void Trainer::start_from_populations(const std::vector<std::filesystem::path>& c
   for (std::size_t k = 0; k < checkpoints.size(); ++k) {
     const std::string origin = checkpoints[k].string();
     const nlohmann::json j = read_checkpoint(origin);
-    try {
-      check_same_params(j, setup_.params, origin, /*ignore_validation=*/true);
-      Population pop = Population::from_json(j.at("population"), origin);
-      if (pop.graph.observation_size != population_.graph.observation_size ||
-          pop.graph.actions.size() != population_.graph.actions.size())
-        throw ConfigError(origin +
-                          ": field 'population': its observation size or action count differs "
-                          "from this environment's");
-      for (TeamRecord& rec : pop.teams) rec = TeamRecord{rec.uid, 0.0, 0};
-      for (TeamRecord& rec : pop.action_records) rec = TeamRecord{rec.uid, 0.0, 0};
-      if (k == 0)
-        merged = std::move(pop);
-      else
+    const JsonReader in(j, origin);
+    check_same_params(in, setup_.params, /*ignore_validation=*/true);
+    Population pop = Population::from_json(in["population"]);
+    if (pop.graph.observation_size != population_.graph.observation_size ||
+        pop.graph.actions.size() != population_.graph.actions.size())
+      in["population"].fail("its observation size or action count differs from this environment's");
+    for (TeamRecord& rec : pop.teams) rec = TeamRecord{rec.uid, 0.0, 0};
+    for (TeamRecord& rec : pop.action_records) rec = TeamRecord{rec.uid, 0.0, 0};
+    if (k == 0) {
+      merged = std::move(pop);
+    } else {
+      try {
         merged.append(pop);
-      origins.push_back({{"run_seed", j.at("run_seed")},
-                         {"generations", j.at("generation")},
-                         {"environment", j.at("environment")}});
-    } catch (const nlohmann::json::exception& e) {
-      throw ConfigError(origin + ": damaged checkpoint: " + e.what());
-    } catch (const ConfigError& e) {
-      if (std::string(e.what()).rfind(origin, 0) == 0) throw;  // already names the file
-      throw ConfigError(origin + ": field 'population': " + e.what());
+      } catch (const ConfigError& e) {  // names no file: say which population did not fit
+        in["population"].fail(e.what());
+      }
     }
+    origins.push_back({{"run_seed", in["run_seed"].json()},
+                       {"generations", in["generation"].json()},
+                       {"environment", in["environment"].json()}});
   }
   // Only "gegelati-1.4" keeps records of action vertices (both runs have the same rules: the
   // parameters, "evolution" included, were compared above).
