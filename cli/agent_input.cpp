@@ -15,9 +15,10 @@ namespace tpgx::cli {
 
 tpg::Agent load_agent_argument(const std::string& path) {
   if (ppo::is_model_file(path))
-    throw ConfigError(path + ": a PPO model (format \"" + ppo::kModelFormat +
-                      "\"); this command takes TPG agents only. PPO models work with eval "
-                      "(and train --algo ppo); docs/ppo.md");
+    throw ConfigError(
+        path + ": a PPO model (format \"" + ppo::kModelFormat +
+        "\"); this command takes TPG agents only. PPO models work with train --algo ppo, "
+        "eval, trace, why and report; docs/ppo.md");
   return train::load_forest_agent(path);
 }
 
@@ -51,7 +52,7 @@ std::string short_number(double value) {
 
 train::PolicyFactory policy_argument(const std::string& path, const env::EnvConfig& env,
                                      const std::string& env_name, int root) {
-  if (is_ppo_model_file(path)) return ppo_policy_from_file(path);
+  if (is_ppo_model_file(path)) return ppo_policy_from_file(path, env);
   const tpg::Agent agent = load_agent_argument(path);
   if (agent.observation_size != env.observation_size())
     throw tpgx::ConfigError(path + ": the agent reads " + std::to_string(agent.observation_size) +

@@ -11,7 +11,6 @@
 
 #include "cli/output_path.hpp"
 #include "core/env/env_config.hpp"
-#include "core/forest/config.hpp"
 #include "core/ppo/config.hpp"
 #include "core/ppo/model.hpp"
 #include "core/ppo/trainer.hpp"
@@ -43,9 +42,8 @@ int run_ppo_training(const PpoTrainRequest& q) {
   if (q.steps == 0) throw ConfigError("--steps: required for --algo ppo (total environment steps)");
   if (q.output.empty()) throw ConfigError("-o: required");
   refuse_output_over_input(q.output, {q.env, q.config, q.curve});
-  // PPO trains on the drone forest only (the corridor runs every TPG command;
-  // docs/architecture.md).
-  const forest::ForestConfig env = env::load_env_config(q.env).require_forest("train --algo ppo");
+  // Any environment of the seam: a drone forest or the corridor (docs/architecture.md).
+  const env::EnvConfig env = env::load_env_config(q.env);
   const ppo::PpoConfig config =
       q.config.empty() ? ppo::PpoConfig{} : ppo::load_ppo_config(q.config);
   ppo::PpoTrainer trainer({config, env, q.seed, q.threads});
@@ -161,8 +159,17 @@ int run_ppo_training(const PpoTrainRequest& q) {
 
 bool is_ppo_model_file(const std::string& path) { return ppo::is_model_file(path); }
 
-train::PolicyFactory ppo_policy_from_file(const std::string& path) {
-  return ppo::greedy_policy(ppo::load_model(path));
+train::PolicyFactory ppo_policy_from_file(const std::string& path, const env::EnvConfig& env) {
+  const ppo::PpoModel model = ppo::load_model(path);
+  // The policy reads observation_size() values of each observation: a model of another
+  // environment would read past them.
+  if (model.policy.inputs() != env.observation_size() || model.policy.outputs() != env.nb_actions())
+    throw ConfigError(path + ": the PPO model reads " + std::to_string(model.policy.inputs()) +
+                      " beams and chooses among " + std::to_string(model.policy.outputs()) +
+                      " actions, but the environment (a " + env::kind_name(env.kind()) + ") has " +
+                      std::to_string(env.observation_size()) + " beams and " +
+                      std::to_string(env.nb_actions()) + " actions");
+  return ppo::greedy_policy(model);
 }
 
 }  // namespace tpgx::cli

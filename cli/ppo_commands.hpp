@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <string>
 
+#include "core/env/env_config.hpp"
 #include "core/train/forest_task.hpp"
 
 namespace tpgx::cli {
@@ -25,7 +26,8 @@ int run_ppo_training(const PpoTrainRequest& request);
 // True when the file starts as a PPO model file (its "format" field); cheap, never throws.
 bool is_ppo_model_file(const std::string& path);
 
-// The greedy policy of a PPO model file. Throws tpgx::ConfigError naming file and field.
-train::PolicyFactory ppo_policy_from_file(const std::string& path);
+// The greedy policy of a PPO model file for `env` (whose beams and actions it must match). Throws
+// tpgx::ConfigError naming file and field.
+train::PolicyFactory ppo_policy_from_file(const std::string& path, const env::EnvConfig& env);
 
 }  // namespace tpgx::cli

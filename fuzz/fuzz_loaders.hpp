@@ -214,9 +214,10 @@ inline void run_ppo_model(const std::string& text) {
     const ppo::PpoModel again =
         ppo::model_from_json(parse_json_text(written, "again.json"), "again.json");
     check(ppo::model_to_json(again).dump() == written, "PPO model round trip");
-    const std::vector<double> observation(static_cast<std::size_t>(model.env.n_lidar_beams), 0.5);
+    const std::vector<double> observation(static_cast<std::size_t>(model.env.observation_size()),
+                                          0.5);
     const int action = ppo::greedy_policy(model)()(observation.data());
-    check(action >= 0 && action < model.env.nb_actions, "greedy action in range");
+    check(action >= 0 && action < model.env.nb_actions(), "greedy action in range");
   } catch (const ConfigError&) {}
 }
 

@@ -41,19 +41,19 @@ float read_float(const JsonReader& v) {
 
 }  // namespace
 
-PpoModel::PpoModel(const PpoConfig& c, const forest::ForestConfig& e, std::uint64_t s)
+PpoModel::PpoModel(const PpoConfig& c, const env::EnvConfig& e, std::uint64_t s)
     : config(c),
       env(e),
       seed(s),
-      policy(network_sizes(e.n_lidar_beams, c.pi_layers, e.nb_actions), c.activation),
-      value(network_sizes(e.n_lidar_beams, c.vf_layers, 1), c.activation) {
+      policy(network_sizes(e.observation_size(), c.pi_layers, e.nb_actions()), c.activation),
+      value(network_sizes(e.observation_size(), c.vf_layers, 1), c.activation) {
   Rng rng(hash_seq({s, 0x1417u}));
   orthogonal_init(policy, sb3_gains(c.pi_layers, 0.01), rng);
   orthogonal_init(value, sb3_gains(c.vf_layers, 1.0), rng);
 }
 
 double PpoModel::observation_scale() const {
-  return config.observation == ObservationScale::Metres ? env.lidar_range : 1.0;
+  return config.observation == ObservationScale::Metres ? env.reading_range() : 1.0;
 }
 
 nlohmann::ordered_json mlp_to_json(const Mlp<float>& net) {
@@ -119,7 +119,8 @@ nlohmann::ordered_json model_to_json(const PpoModel& m) {
   j["version"] = kModelVersion;
   j["config"] = nlohmann::ordered_json::parse(ppo_config_to_json(m.config).dump());
   j["provenance"] = {
-      {"env", nlohmann::ordered_json::parse(forest::forest_config_to_json(m.env).dump())},
+      // A forest's config as before the seam (no "kind"), a corridor's with its "kind".
+      {"env", nlohmann::ordered_json::parse(env::env_config_to_json(m.env).dump())},
       {"seed", m.seed},
       {"steps_trained", m.steps_trained},
       {"updates", m.updates},
@@ -144,8 +145,8 @@ PpoModel model_from_json(const nlohmann::json& j, const std::string& origin) {
   in.allow_only(known);
   const PpoConfig config = ppo_config_from_json(in["config"].json(), origin + " (config)");
   const JsonReader prov = in["provenance"];
-  const forest::ForestConfig env =
-      forest::forest_config_from_json(prov["env"].json(), origin + " (provenance.env)");
+  const env::EnvConfig env =
+      env::env_config_from_json(prov["env"].json(), origin + " (provenance.env)");
   PpoModel m(config, env, prov["seed"].uint64());
   m.steps_trained = prov["steps_trained"].uint64();
   m.updates = static_cast<long>(prov["updates"].integer(0, INT64_MAX));

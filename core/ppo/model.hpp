@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "core/forest/config.hpp"
+#include "core/env/env_config.hpp"
 #include "core/ppo/config.hpp"
 #include "core/ppo/mlp.hpp"
 #include "core/train/forest_task.hpp"
@@ -20,8 +20,8 @@ inline constexpr int kModelVersion = 1;
 
 struct PpoModel {
   PpoConfig config;
-  forest::ForestConfig env;  // the training environment (provenance)
-  std::uint64_t seed = 0;    // run seed
+  env::EnvConfig env;      // the training environment (provenance): a forest or a corridor
+  std::uint64_t seed = 0;  // run seed
   std::uint64_t steps_trained = 0;
   long updates = 0;
   std::string commit;  // source commit of the training binary (provenance; empty: not recorded)
@@ -29,8 +29,8 @@ struct PpoModel {
 
   // Networks of the config's shape for `env`, orthogonally initialised from `seed` (SB3 gains:
   // sqrt(2) hidden, 0.01 policy output, 1 value output).
-  PpoModel(const PpoConfig& config, const forest::ForestConfig& env, std::uint64_t seed);
-  // What the networks read per LiDAR value given as distance / range.
+  PpoModel(const PpoConfig& config, const env::EnvConfig& env, std::uint64_t seed);
+  // What the networks read per reading given as distance / range.
   double observation_scale() const;
 };
 

@@ -9,8 +9,9 @@
 #include <functional>
 #include <numeric>
 #include <thread>
+#include <variant>
 
-#include "core/forest/env.hpp"
+#include "core/env/episode.hpp"
 #include "core/ppo/gae.hpp"
 #include "core/ppo/loss.hpp"
 #include "core/ppo/minibatch.hpp"
@@ -72,7 +73,7 @@ class PairBarrier {
 struct EpisodeRecord {
   double ret = 0;
   int length = 0;
-  forest::Outcome outcome = forest::Outcome::Running;
+  Outcome outcome = Outcome::Running;
 };
 
 struct EnvState {
@@ -82,10 +83,22 @@ struct EnvState {
   int length = 0;
 };
 
+// A group's episodes, of the one concrete type of the run's environment: the rollout loop is a
+// template over it (as train::evaluate through env::with_episode), so stepping the forest is a
+// direct call, never a virtual one.
+using Episodes = std::variant<std::vector<env::ForestEpisode>, std::vector<env::CorridorEpisode>>;
+
+Episodes make_episodes(const env::EnvConfig& config, int count) {
+  const auto n = static_cast<std::size_t>(count);
+  if (const forest::ForestConfig* forest = config.forest())
+    return std::vector<env::ForestEpisode>(n, env::ForestEpisode(*forest));
+  return std::vector<env::CorridorEpisode>(n, env::CorridorEpisode(*config.corridor()));
+}
+
 // A fixed share of the environments, stepped together with one batched forward pass.
 struct Group {
   int first = 0, count = 0;
-  std::vector<forest::ForestEnv> envs;
+  Episodes envs;
   Mlp<float> policy, value;  // copies of the current networks (each forward has its workspace)
   AlignedVector<float> input, terminal_input, log_prob;
   std::vector<double> step_values;
@@ -139,8 +152,8 @@ struct PpoTrainer::Impl {
   explicit Impl(const TrainerSetup& s)
       : setup(s),
         c(s.config),
-        obs_size(s.env.n_lidar_beams),
-        nb_actions(s.env.nb_actions),
+        obs_size(s.env.observation_size()),
+        nb_actions(s.env.nb_actions()),
         model(s.config, s.env, s.seed),
         adam_policy(model.policy.parameter_count(), adam_settings(s.config)),
         adam_value(model.value.parameter_count(), adam_settings(s.config)) {
@@ -152,11 +165,22 @@ struct PpoTrainer::Impl {
     const int nb_groups = std::min(2, c.n_envs);
     for (int g = 0; g < nb_groups; ++g) {
       const int first = g * c.n_envs / nb_groups, last = (g + 1) * c.n_envs / nb_groups;
-      Group group{first, last - first, {}, model.policy, model.value, {}, {}, {}, {}, {}};
-      for (int e = first; e < last; ++e) {
-        group.envs.emplace_back(s.env);
-        group.envs.back().reset(training_episode_seed(s.seed, e, 0));
-      }
+      Group group{first,
+                  last - first,
+                  make_episodes(s.env, last - first),
+                  model.policy,
+                  model.value,
+                  {},
+                  {},
+                  {},
+                  {},
+                  {}};
+      std::visit(
+          [&](auto& envs) {
+            for (int j = 0; j < group.count; ++j)
+              envs[static_cast<std::size_t>(j)].reset(training_episode_seed(s.seed, first + j, 0));
+          },
+          group.envs);
       group.input.resize(static_cast<std::size_t>(obs_size) * group.count);
       group.terminal_input.resize(static_cast<std::size_t>(obs_size));
       group.log_prob.resize(static_cast<std::size_t>(nb_actions));
@@ -211,6 +235,12 @@ struct PpoTrainer::Impl {
   }
 
   void collect(Group& g) {
+    std::visit([&](auto& envs) { collect(g, envs); }, g.envs);
+  }
+
+  // One rollout of the group's episodes (`envs` is g.envs, of its concrete type).
+  template <class Episode>
+  void collect(Group& g, std::vector<Episode>& envs) {
     std::copy_n(model.policy.parameters(), model.policy.parameter_count(), g.policy.parameters());
     std::copy_n(model.value.parameters(), model.value.parameter_count(), g.value.parameters());
     g.finished.clear();
@@ -222,7 +252,7 @@ struct PpoTrainer::Impl {
     const std::size_t in = static_cast<std::size_t>(obs_size);
     for (int t = 0; t < c.n_steps; ++t) {
       for (int j = 0; j < g.count; ++j)
-        network_input(g.envs[j].observation(), obs_size, obs_scale, g.input.data() + j * in);
+        network_input(envs[j].observation(), obs_size, obs_scale, g.input.data() + j * in);
       const float* logits = g.policy.forward(g.input.data(), g.count);
       const float* v = g.value.forward(g.input.data(), g.count);
       std::copy_n(v, g.count, g.step_values.data());  // the value net runs again at truncations
@@ -236,18 +266,18 @@ struct PpoTrainer::Impl {
         actions[i] = a;
         old_log_prob[i] = g.log_prob[a];
         values[i] = g.step_values[j];
-        forest::ForestEnv& env = g.envs[j];
+        Episode& env = envs[j];
         EnvState& st = env_states[e];
-        const forest::Outcome outcome = env.step(a);
+        const Outcome outcome = env.step(a);
         double r = env.last_ppo_reward();
         st.ret += r;
         ++st.length;
-        if (outcome == forest::Outcome::Truncated) {  // time limit: bootstrap from V(terminal obs)
+        if (outcome == Outcome::Truncated) {  // time limit: bootstrap from V(terminal obs)
           network_input(env.observation(), obs_size, obs_scale, g.terminal_input.data());
           r += c.gamma * g.value.forward(g.terminal_input.data(), 1)[0];
         }
         rewards[i] = r;
-        done[i] = outcome != forest::Outcome::Running;
+        done[i] = outcome != Outcome::Running;
         if (done[i]) {
           g.finished.push_back({st.ret, st.length, outcome});
           ++st.episodes;
@@ -261,7 +291,7 @@ struct PpoTrainer::Impl {
       }
     }
     for (int j = 0; j < g.count; ++j)
-      network_input(g.envs[j].observation(), obs_size, obs_scale, g.input.data() + j * in);
+      network_input(envs[j].observation(), obs_size, obs_scale, g.input.data() + j * in);
     const float* v = g.value.forward(g.input.data(), g.count);
     for (int j = 0; j < g.count; ++j) last_values[static_cast<std::size_t>(g.first + j)] = v[j];
   }
@@ -408,8 +438,8 @@ struct PpoTrainer::Impl {
     for (const EpisodeRecord& e : recent) {
       r.mean_return += e.ret;
       r.mean_length += e.length;
-      r.goal_rate += e.outcome == forest::Outcome::Goal;
-      r.collision_rate += e.outcome == forest::Outcome::Collision;
+      r.goal_rate += e.outcome == Outcome::Goal;
+      r.collision_rate += e.outcome == Outcome::Collision;
     }
     if (!recent.empty()) {
       const double k = static_cast<double>(recent.size());
@@ -466,7 +496,7 @@ void PpoTrainer::save_checkpoint(const std::filesystem::path& path) const {
       {"format", kCheckpointFormat},
       {"version", kCheckpointVersion},
       {"config", ppo_config_to_json(m.c)},
-      {"env", forest::forest_config_to_json(m.setup.env)},
+      {"env", env::env_config_to_json(m.setup.env)},
       {"seed", m.setup.seed},
       {"updates", m.model.updates},
       {"steps", m.model.steps_trained},
@@ -496,7 +526,7 @@ void PpoTrainer::load_checkpoint(const std::filesystem::path& path) {
                        in["version"].got());
   if (ppo_config_from_json(in["config"].json(), origin) != m.c)
     in["config"].fail("the checkpoint was written with another PPO config");
-  if (forest::forest_config_from_json(in["env"].json(), origin) != m.setup.env)
+  if (env::env_config_from_json(in["env"].json(), origin) != m.setup.env)
     in["env"].fail("the checkpoint was written with another environment");
   if (in["seed"].uint64() != m.setup.seed)
     in["seed"].fail("the checkpoint was written with seed " + in["seed"].json().dump() + ", not " +
@@ -528,15 +558,19 @@ void PpoTrainer::load_checkpoint(const std::filesystem::path& path) {
       s.ret = 0;
       s.length = 0;
       // An episode is a pure function of (config, seed, actions): replay it.
-      forest::ForestEnv& env = g.envs[static_cast<std::size_t>(k)];
-      env.reset(training_episode_seed(m.setup.seed, e, s.episodes));
-      for (int a : s.actions) {
-        if (env.done()) actions.fail("does not replay");
-        env.step(a);
-        s.ret += env.last_ppo_reward();
-        ++s.length;
-      }
-      if (env.done()) actions.fail("does not replay");
+      std::visit(
+          [&](auto& envs) {
+            auto& env = envs[static_cast<std::size_t>(k)];
+            env.reset(training_episode_seed(m.setup.seed, e, s.episodes));
+            for (int a : s.actions) {
+              if (env.done()) actions.fail("does not replay");
+              env.step(a);
+              s.ret += env.last_ppo_reward();
+              ++s.length;
+            }
+            if (env.done()) actions.fail("does not replay");
+          },
+          g.envs);
     }
   m.recent.clear();
   const JsonReader recent = in["recent"];
@@ -549,9 +583,8 @@ void PpoTrainer::load_checkpoint(const std::filesystem::path& path) {
     const double ret = episode.at(0).real();
     if (!std::isfinite(ret)) episode.at(0).fail("the return must be finite" + episode.at(0).got());
     const auto length = static_cast<int>(episode.at(1).integer(0, 1 << 30));
-    const auto outcome = static_cast<forest::Outcome>(
-        episode.at(2).integer(static_cast<int>(forest::Outcome::Collision),
-                              static_cast<int>(forest::Outcome::Truncated)));
+    const auto outcome = static_cast<Outcome>(episode.at(2).integer(
+        static_cast<int>(Outcome::Collision), static_cast<int>(Outcome::Truncated)));
     m.recent.push_back({ret, length, outcome});
   }
 }

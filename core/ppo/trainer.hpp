@@ -1,5 +1,6 @@
 #pragma once
-// The PPO training loop of SB3 (OnPolicyAlgorithm.learn, PPO.train) over n_envs drone forests.
+// The PPO training loop of SB3 (OnPolicyAlgorithm.learn, PPO.train) over n_envs episodes of one
+// environment of the seam (core/env: a drone forest or the corridor).
 //
 // Threads: the environments are split into two fixed groups, each stepped with its own batched
 // forward pass; the minibatch step computes the policy network's gradient on one thread and the
@@ -9,7 +10,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "core/forest/config.hpp"
+#include "core/env/env_config.hpp"
 #include "core/ppo/config.hpp"
 #include "core/ppo/model.hpp"
 
@@ -17,7 +18,7 @@ namespace tpgx::ppo {
 
 struct TrainerSetup {
   PpoConfig config;
-  forest::ForestConfig env;
+  env::EnvConfig env;
   std::uint64_t seed = 0;
   int threads = 0;  // 0: min(2, hardware threads)
 };

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 
+#include "core/env/env_config.hpp"
 #include "core/ppo/model.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/compiled_agent.hpp"
@@ -274,8 +275,9 @@ void bind_agents(py::module_& m) {
       .def_property_readonly("steps_trained",
                              [](const PyPpoModel& p) { return p.model().steps_trained; })
       .def_property_readonly("seed", [](const PyPpoModel& p) { return p.model().seed; })
-      .def_property_readonly("env",
-                             [](const PyPpoModel& p) { return config_to_python(p.model().env); });
+      .def_property_readonly("env", [](const PyPpoModel& p) {
+        return json_to_python(env::env_config_to_json(p.model().env));
+      });
 }
 
 }  // namespace tpgx::python

@@ -124,12 +124,9 @@ TEST_F(CorridorCli, StatsPruneDotAndReport) {
   EXPECT_FALSE(fs::exists(*scratch_ / "report" / "trajectory.png"));  // the forest's picture
 }
 
-TEST_F(CorridorCli, ForestOnlyFeaturesSaySo) {
+// PPO on the corridor: tests/env/test_ppo_corridor_cli.cpp.
+TEST_F(CorridorCli, AnAgentOfOneEnvironmentIsRefusedInAnother) {
   ASSERT_EQ(trained_.code, 0) << trained_.err;
-  const CliResult ppo =
-      cli("train --algo ppo --env " + corridor() + " --steps 64 --seed 1 -o " + path("ppo.json"));
-  EXPECT_EQ(ppo.code, 2);
-  EXPECT_NE(ppo.err.find("drone-forest"), std::string::npos) << ppo.err;
   const CliResult misfit =
       cli("trace " + path("agent.json") + " --env " +
           shell_word((fs::path(TPGX_SOURCE_DIR) / "examples" / "envs" / "static50.json").string()) +
