@@ -71,6 +71,19 @@ TEST_F(PpoCorridorCli, TrainsTheSameModelAtOneAndTwoThreads) {
   EXPECT_EQ(model, text("t2.json")) << "and at 2 threads too";
 }
 
+// The checkpoint replays each corridor episode in progress: a resumed run ends with the same model.
+TEST_F(PpoCorridorCli, AResumedRunEndsWithTheSameModel) {
+  ASSERT_EQ(trained("t1").code, 0) << trained("t1").err;
+  const std::string run = "train --algo ppo --env " + example_env("corridor.json") + " --config " +
+                          path("ppo.json") + " --seed 7 --threads 1 --checkpoint " + path("ck");
+  const testing::CliResult half = cli(run + " --steps 1024 -o " + path("half.json"));
+  ASSERT_EQ(half.code, 0) << half.err;
+  const testing::CliResult rest = cli(run + " --steps 2048 --resume -o " + path("resumed.json"));
+  ASSERT_EQ(rest.code, 0) << rest.err;
+  EXPECT_NE(rest.err.find("resumed from"), std::string::npos) << rest.err;
+  EXPECT_EQ(text("resumed.json"), text("t1.json"));
+}
+
 TEST_F(PpoCorridorCli, TheModelNamesItsEnvironmentsKind) {
   ASSERT_EQ(trained("t1").code, 0) << trained("t1").err;
   const nlohmann::json model = nlohmann::json::parse(text("t1.json"));
