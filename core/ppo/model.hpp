@@ -7,10 +7,11 @@
 #include <filesystem>
 #include <string>
 
-#include "core/forest/config.hpp"
+#include "core/env/env_config.hpp"
 #include "core/ppo/config.hpp"
 #include "core/ppo/mlp.hpp"
 #include "core/train/forest_task.hpp"
+#include "core/util/json_reader.hpp"
 
 namespace tpgx::ppo {
 
@@ -19,8 +20,8 @@ inline constexpr int kModelVersion = 1;
 
 struct PpoModel {
   PpoConfig config;
-  forest::ForestConfig env;  // the training environment (provenance)
-  std::uint64_t seed = 0;    // run seed
+  env::EnvConfig env;      // the training environment (provenance): a forest or a corridor
+  std::uint64_t seed = 0;  // run seed
   std::uint64_t steps_trained = 0;
   long updates = 0;
   std::string commit;  // source commit of the training binary (provenance; empty: not recorded)
@@ -28,8 +29,8 @@ struct PpoModel {
 
   // Networks of the config's shape for `env`, orthogonally initialised from `seed` (SB3 gains:
   // sqrt(2) hidden, 0.01 policy output, 1 value output).
-  PpoModel(const PpoConfig& config, const forest::ForestConfig& env, std::uint64_t seed);
-  // What the networks read per LiDAR value given as distance / range.
+  PpoModel(const PpoConfig& config, const env::EnvConfig& env, std::uint64_t seed);
+  // What the networks read per reading given as distance / range.
   double observation_scale() const;
 };
 
@@ -55,8 +56,7 @@ train::PolicyFactory greedy_policy(const PpoModel& model);
 // A network's JSON: {"sizes": [...], "activation": "...", "layers": [{"weights": [[row]...],
 // "bias": [...]}...]} (weights row-major: one row per output unit).
 nlohmann::ordered_json mlp_to_json(const Mlp<float>& net);
-// Fills `net` (whose sizes and activation must match); `field` names it in errors.
-void mlp_from_json(const nlohmann::json& json, const std::string& origin, const std::string& field,
-                   Mlp<float>& net);
+// Fills `net` (whose sizes and activation must match) from the network at `in`.
+void mlp_from_json(const JsonReader& in, Mlp<float>& net);
 
 }  // namespace tpgx::ppo

@@ -9,8 +9,9 @@
 #include <functional>
 #include <numeric>
 #include <thread>
+#include <variant>
 
-#include "core/forest/env.hpp"
+#include "core/env/episode.hpp"
 #include "core/ppo/gae.hpp"
 #include "core/ppo/loss.hpp"
 #include "core/ppo/minibatch.hpp"
@@ -19,6 +20,7 @@
 #include "core/util/build_info.hpp"
 #include "core/util/cbor_file.hpp"
 #include "core/util/json_config.hpp"
+#include "core/util/json_reader.hpp"
 #include "core/util/thread_pool.hpp"
 
 namespace tpgx::ppo {
@@ -71,7 +73,7 @@ class PairBarrier {
 struct EpisodeRecord {
   double ret = 0;
   int length = 0;
-  forest::Outcome outcome = forest::Outcome::Running;
+  Outcome outcome = Outcome::Running;
 };
 
 struct EnvState {
@@ -81,10 +83,22 @@ struct EnvState {
   int length = 0;
 };
 
+// A group's episodes, of the one concrete type of the run's environment: the rollout loop is a
+// template over it (as train::evaluate through env::with_episode), so stepping the forest is a
+// direct call, never a virtual one.
+using Episodes = std::variant<std::vector<env::ForestEpisode>, std::vector<env::CorridorEpisode>>;
+
+Episodes make_episodes(const env::EnvConfig& config, int count) {
+  const auto n = static_cast<std::size_t>(count);
+  if (const forest::ForestConfig* forest = config.forest())
+    return std::vector<env::ForestEpisode>(n, env::ForestEpisode(*forest));
+  return std::vector<env::CorridorEpisode>(n, env::CorridorEpisode(*config.corridor()));
+}
+
 // A fixed share of the environments, stepped together with one batched forward pass.
 struct Group {
   int first = 0, count = 0;
-  std::vector<forest::ForestEnv> envs;
+  Episodes envs;
   Mlp<float> policy, value;  // copies of the current networks (each forward has its workspace)
   AlignedVector<float> input, terminal_input, log_prob;
   std::vector<double> step_values;
@@ -138,8 +152,8 @@ struct PpoTrainer::Impl {
   explicit Impl(const TrainerSetup& s)
       : setup(s),
         c(s.config),
-        obs_size(s.env.n_lidar_beams),
-        nb_actions(s.env.nb_actions),
+        obs_size(s.env.observation_size()),
+        nb_actions(s.env.nb_actions()),
         model(s.config, s.env, s.seed),
         adam_policy(model.policy.parameter_count(), adam_settings(s.config)),
         adam_value(model.value.parameter_count(), adam_settings(s.config)) {
@@ -151,11 +165,22 @@ struct PpoTrainer::Impl {
     const int nb_groups = std::min(2, c.n_envs);
     for (int g = 0; g < nb_groups; ++g) {
       const int first = g * c.n_envs / nb_groups, last = (g + 1) * c.n_envs / nb_groups;
-      Group group{first, last - first, {}, model.policy, model.value, {}, {}, {}, {}, {}};
-      for (int e = first; e < last; ++e) {
-        group.envs.emplace_back(s.env);
-        group.envs.back().reset(training_episode_seed(s.seed, e, 0));
-      }
+      Group group{first,
+                  last - first,
+                  make_episodes(s.env, last - first),
+                  model.policy,
+                  model.value,
+                  {},
+                  {},
+                  {},
+                  {},
+                  {}};
+      std::visit(
+          [&](auto& envs) {
+            for (int j = 0; j < group.count; ++j)
+              envs[static_cast<std::size_t>(j)].reset(training_episode_seed(s.seed, first + j, 0));
+          },
+          group.envs);
       group.input.resize(static_cast<std::size_t>(obs_size) * group.count);
       group.terminal_input.resize(static_cast<std::size_t>(obs_size));
       group.log_prob.resize(static_cast<std::size_t>(nb_actions));
@@ -210,6 +235,12 @@ struct PpoTrainer::Impl {
   }
 
   void collect(Group& g) {
+    std::visit([&](auto& envs) { collect(g, envs); }, g.envs);
+  }
+
+  // One rollout of the group's episodes (`envs` is g.envs, of its concrete type).
+  template <class Episode>
+  void collect(Group& g, std::vector<Episode>& envs) {
     std::copy_n(model.policy.parameters(), model.policy.parameter_count(), g.policy.parameters());
     std::copy_n(model.value.parameters(), model.value.parameter_count(), g.value.parameters());
     g.finished.clear();
@@ -221,7 +252,7 @@ struct PpoTrainer::Impl {
     const std::size_t in = static_cast<std::size_t>(obs_size);
     for (int t = 0; t < c.n_steps; ++t) {
       for (int j = 0; j < g.count; ++j)
-        network_input(g.envs[j].observation(), obs_size, obs_scale, g.input.data() + j * in);
+        network_input(envs[j].observation(), obs_size, obs_scale, g.input.data() + j * in);
       const float* logits = g.policy.forward(g.input.data(), g.count);
       const float* v = g.value.forward(g.input.data(), g.count);
       std::copy_n(v, g.count, g.step_values.data());  // the value net runs again at truncations
@@ -235,18 +266,18 @@ struct PpoTrainer::Impl {
         actions[i] = a;
         old_log_prob[i] = g.log_prob[a];
         values[i] = g.step_values[j];
-        forest::ForestEnv& env = g.envs[j];
+        Episode& env = envs[j];
         EnvState& st = env_states[e];
-        const forest::Outcome outcome = env.step(a);
+        const Outcome outcome = env.step(a);
         double r = env.last_ppo_reward();
         st.ret += r;
         ++st.length;
-        if (outcome == forest::Outcome::Truncated) {  // time limit: bootstrap from V(terminal obs)
+        if (outcome == Outcome::Truncated) {  // time limit: bootstrap from V(terminal obs)
           network_input(env.observation(), obs_size, obs_scale, g.terminal_input.data());
           r += c.gamma * g.value.forward(g.terminal_input.data(), 1)[0];
         }
         rewards[i] = r;
-        done[i] = outcome != forest::Outcome::Running;
+        done[i] = outcome != Outcome::Running;
         if (done[i]) {
           g.finished.push_back({st.ret, st.length, outcome});
           ++st.episodes;
@@ -260,7 +291,7 @@ struct PpoTrainer::Impl {
       }
     }
     for (int j = 0; j < g.count; ++j)
-      network_input(g.envs[j].observation(), obs_size, obs_scale, g.input.data() + j * in);
+      network_input(envs[j].observation(), obs_size, obs_scale, g.input.data() + j * in);
     const float* v = g.value.forward(g.input.data(), g.count);
     for (int j = 0; j < g.count; ++j) last_values[static_cast<std::size_t>(g.first + j)] = v[j];
   }
@@ -407,8 +438,8 @@ struct PpoTrainer::Impl {
     for (const EpisodeRecord& e : recent) {
       r.mean_return += e.ret;
       r.mean_length += e.length;
-      r.goal_rate += e.outcome == forest::Outcome::Goal;
-      r.collision_rate += e.outcome == forest::Outcome::Collision;
+      r.goal_rate += e.outcome == Outcome::Goal;
+      r.collision_rate += e.outcome == Outcome::Collision;
     }
     if (!recent.empty()) {
       const double k = static_cast<double>(recent.size());
@@ -443,27 +474,13 @@ nlohmann::json floats(const float* p, std::size_t n) {
   return nlohmann::json(std::vector<float>(p, p + n));
 }
 
-void read_floats(const nlohmann::json& j, const char* key, float* out, std::size_t n,
-                 const std::string& origin) {
-  const auto it = j.find(key);
-  if (it == j.end() || !it->is_array() || it->size() != n)
-    throw ConfigError(origin + ": field '" + key + "': expected an array of " + std::to_string(n) +
-                      " numbers");
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!(*it)[i].is_number())
-      throw ConfigError(origin + ": field '" + key + "': not a number at " + std::to_string(i));
-    out[i] = static_cast<float>((*it)[i].get<double>());
-  }
+void read_floats(const JsonReader& in, float* out, std::size_t n) {
+  in.array_size(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<float>(in.at(i).real());
 }
 
 // A counter of the run (updates, steps, episodes): a non-negative integer below 2^62.
-long read_count(const nlohmann::json& j, const char* key, const std::string& origin) {
-  const auto it = j.find(key);
-  if (it == j.end() || !it->is_number_unsigned() || it->get<std::uint64_t>() > (1ULL << 62))
-    throw ConfigError(origin + ": field '" + key + "': expected an integer in [0, 2^62], got " +
-                      (it == j.end() ? std::string("nothing") : it->dump()));
-  return static_cast<long>(it->get<std::uint64_t>());
-}
+long read_count(const JsonReader& in) { return static_cast<long>(in.integer(0, 1LL << 62)); }
 
 }  // namespace
 
@@ -479,7 +496,7 @@ void PpoTrainer::save_checkpoint(const std::filesystem::path& path) const {
       {"format", kCheckpointFormat},
       {"version", kCheckpointVersion},
       {"config", ppo_config_to_json(m.c)},
-      {"env", forest::forest_config_to_json(m.setup.env)},
+      {"env", env::env_config_to_json(m.setup.env)},
       {"seed", m.setup.seed},
       {"updates", m.model.updates},
       {"steps", m.model.steps_trained},
@@ -500,85 +517,75 @@ void PpoTrainer::load_checkpoint(const std::filesystem::path& path) {
   Impl& m = *impl_;
   const std::string origin = path.string();
   const nlohmann::json j = read_cbor_file(path, "PPO checkpoint");
-  try {
-    if (j.value("format", "") != kCheckpointFormat || j.value("version", 0) != kCheckpointVersion)
-      throw ConfigError(origin + ": not a version " + std::to_string(kCheckpointVersion) +
-                        " PPO checkpoint");
-    if (ppo_config_from_json(j.at("config"), origin) != m.c)
-      throw ConfigError(origin + ": the checkpoint was written with another PPO config");
-    if (forest::forest_config_from_json(j.at("env"), origin) != m.setup.env)
-      throw ConfigError(origin + ": the checkpoint was written with another environment");
-    if (j.at("seed").get<std::uint64_t>() != m.setup.seed)
-      throw ConfigError(origin + ": the checkpoint was written with seed " + j.at("seed").dump() +
-                        ", not " + std::to_string(m.setup.seed));
-    read_floats(j, "policy", m.model.policy.parameters(), m.model.policy.parameter_count(), origin);
-    read_floats(j, "value", m.model.value.parameters(), m.model.value.parameter_count(), origin);
-    read_floats(j, "policy_m", m.adam_policy.m.data(), m.adam_policy.m.size(), origin);
-    read_floats(j, "policy_v", m.adam_policy.v.data(), m.adam_policy.v.size(), origin);
-    read_floats(j, "value_m", m.adam_value.m.data(), m.adam_value.m.size(), origin);
-    read_floats(j, "value_v", m.adam_value.v.data(), m.adam_value.v.size(), origin);
-    m.adam_policy.steps = m.adam_value.steps = read_count(j, "adam_steps", origin);
-    m.model.updates = read_count(j, "updates", origin);
-    m.model.steps_trained = static_cast<std::uint64_t>(read_count(j, "steps", origin));
-    m.episodes_total = read_count(j, "episodes", origin);
-    const nlohmann::json& envs = j.at("envs");
-    if (!envs.is_array() || envs.size() != m.env_states.size())
-      throw ConfigError(origin + ": field 'envs': expected " + std::to_string(m.env_states.size()) +
-                        " environments");
-    for (Group& g : m.groups)
-      for (int k = 0; k < g.count; ++k) {
-        const int e = g.first + k;
-        EnvState& s = m.env_states[static_cast<std::size_t>(e)];
-        s.episodes = envs[e].at("episodes").get<std::uint64_t>();
-        // Checked before narrowing: 2^32 + 1 must not read as action 1.
-        const nlohmann::json& actions = envs[e].at("actions");
-        if (!actions.is_array())
-          throw ConfigError(origin + ": field 'envs[" + std::to_string(e) +
-                            "].actions': expected an array");
-        s.actions.clear();
-        for (const nlohmann::json& a : actions) {
-          if (!a.is_number_integer() || a.get<std::int64_t>() < 0 ||
-              a.get<std::int64_t>() >= m.nb_actions)
-            throw ConfigError(origin + ": field 'envs[" + std::to_string(e) +
-                              "].actions': " + a.dump() + " is not an action");
-          s.actions.push_back(a.get<int>());
-        }
-        s.ret = 0;
-        s.length = 0;
-        // An episode is a pure function of (config, seed, actions): replay it.
-        forest::ForestEnv& env = g.envs[static_cast<std::size_t>(k)];
-        env.reset(training_episode_seed(m.setup.seed, e, s.episodes));
-        for (int a : s.actions) {
-          if (env.done() || a < 0 || a >= m.nb_actions)
-            throw ConfigError(origin + ": field 'envs[" + std::to_string(e) +
-                              "].actions': does not replay");
-          env.step(a);
-          s.ret += env.last_ppo_reward();
-          ++s.length;
-        }
-        if (env.done())
-          throw ConfigError(origin + ": field 'envs[" + std::to_string(e) +
-                            "].actions': does not replay");
-      }
-    m.recent.clear();
-    const nlohmann::json& recent = j.at("recent");
-    if (!recent.is_array() || recent.size() > kRecentEpisodes)
-      throw ConfigError(origin + ": field 'recent': expected an array of at most " +
-                        std::to_string(kRecentEpisodes) + " episodes");
-    for (const auto& e : recent) {
-      // [return, length, outcome]: a finished episode ended in a collision, the goal or truncation.
-      if (!e.is_array() || e.size() != 3 || !e[0].is_number() ||
-          !std::isfinite(e[0].get<double>()) || !e[1].is_number_unsigned() ||
-          e[1].get<std::uint64_t>() > 1U << 30 || !e[2].is_number_unsigned() ||
-          e[2].get<std::uint64_t>() < static_cast<std::uint64_t>(forest::Outcome::Collision) ||
-          e[2].get<std::uint64_t>() > static_cast<std::uint64_t>(forest::Outcome::Truncated))
-        throw ConfigError(
-            origin + ": field 'recent': expected [return, length, outcome 1..3], got " + e.dump());
-      m.recent.push_back(
-          {e[0].get<double>(), e[1].get<int>(), static_cast<forest::Outcome>(e[2].get<int>())});
+  const JsonReader in(j, origin);
+  in.expect_object();
+  if (in["format"].json() != kCheckpointFormat)
+    in["format"].fail("not a PPO checkpoint" + in["format"].got());
+  if (in["version"].json() != kCheckpointVersion)
+    in["version"].fail("not a version " + std::to_string(kCheckpointVersion) + " PPO checkpoint" +
+                       in["version"].got());
+  if (ppo_config_from_json(in["config"].json(), origin) != m.c)
+    in["config"].fail("the checkpoint was written with another PPO config");
+  if (env::env_config_from_json(in["env"].json(), origin) != m.setup.env)
+    in["env"].fail("the checkpoint was written with another environment");
+  if (in["seed"].uint64() != m.setup.seed)
+    in["seed"].fail("the checkpoint was written with seed " + in["seed"].json().dump() + ", not " +
+                    std::to_string(m.setup.seed));
+  read_floats(in["policy"], m.model.policy.parameters(), m.model.policy.parameter_count());
+  read_floats(in["value"], m.model.value.parameters(), m.model.value.parameter_count());
+  read_floats(in["policy_m"], m.adam_policy.m.data(), m.adam_policy.m.size());
+  read_floats(in["policy_v"], m.adam_policy.v.data(), m.adam_policy.v.size());
+  read_floats(in["value_m"], m.adam_value.m.data(), m.adam_value.m.size());
+  read_floats(in["value_v"], m.adam_value.v.data(), m.adam_value.v.size());
+  m.adam_policy.steps = m.adam_value.steps = read_count(in["adam_steps"]);
+  m.model.updates = read_count(in["updates"]);
+  m.model.steps_trained = static_cast<std::uint64_t>(read_count(in["steps"]));
+  m.episodes_total = read_count(in["episodes"]);
+  const JsonReader envs = in["envs"];
+  if (!envs.json().is_array() || envs.json().size() != m.env_states.size())
+    envs.fail("expected " + std::to_string(m.env_states.size()) + " environments");
+  for (Group& g : m.groups)
+    for (int k = 0; k < g.count; ++k) {
+      const int e = g.first + k;
+      EnvState& s = m.env_states[static_cast<std::size_t>(e)];
+      const JsonReader state = envs.at(static_cast<std::size_t>(e));
+      s.episodes = state["episodes"].uint64();
+      // Checked before narrowing: 2^32 + 1 must not read as action 1.
+      const JsonReader actions = state["actions"];
+      s.actions.clear();
+      for (std::size_t a = 0, n = actions.array_size(); a < n; ++a)
+        s.actions.push_back(static_cast<int>(actions.at(a).integer(0, m.nb_actions - 1)));
+      s.ret = 0;
+      s.length = 0;
+      // An episode is a pure function of (config, seed, actions): replay it.
+      std::visit(
+          [&](auto& envs) {
+            auto& env = envs[static_cast<std::size_t>(k)];
+            env.reset(training_episode_seed(m.setup.seed, e, s.episodes));
+            for (int a : s.actions) {
+              if (env.done()) actions.fail("does not replay");
+              env.step(a);
+              s.ret += env.last_ppo_reward();
+              ++s.length;
+            }
+            if (env.done()) actions.fail("does not replay");
+          },
+          g.envs);
     }
-  } catch (const nlohmann::json::exception& e) {
-    throw ConfigError(origin + ": malformed PPO checkpoint: " + e.what());
+  m.recent.clear();
+  const JsonReader recent = in["recent"];
+  if (!recent.json().is_array() || recent.json().size() > kRecentEpisodes)
+    recent.fail("expected an array of at most " + std::to_string(kRecentEpisodes) + " episodes");
+  for (std::size_t i = 0; i < recent.json().size(); ++i) {
+    // [return, length, outcome]: a finished episode ended in a collision, the goal or truncation.
+    const JsonReader episode = recent.at(i);
+    if (episode.array_size() != 3) episode.fail("expected [return, length, outcome 1..3]");
+    const double ret = episode.at(0).real();
+    if (!std::isfinite(ret)) episode.at(0).fail("the return must be finite" + episode.at(0).got());
+    const auto length = static_cast<int>(episode.at(1).integer(0, 1 << 30));
+    const auto outcome = static_cast<Outcome>(episode.at(2).integer(
+        static_cast<int>(Outcome::Collision), static_cast<int>(Outcome::Truncated)));
+    m.recent.push_back({ret, length, outcome});
   }
 }
 
