@@ -117,9 +117,15 @@ std::string read_file(const fs::path& path) {
 }
 
 void write_directory_atomic(const fs::path& dir, const std::function<void(const fs::path&)>& fill) {
-  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
-  std::string name = dir.filename().string();
-  if (name.empty()) name = dir.parent_path().filename().string();
+  // "out/" names the folder "out": drop trailing separators before splitting off the parent.
+  fs::path clean = dir;
+  while (!clean.has_filename() && clean.has_parent_path() && clean.parent_path() != clean)
+    clean = clean.parent_path();
+  const std::string name = clean.filename().string();
+  if (name.empty() || name == "." || name == "..")
+    throw ConfigError(dir.string() + ": cannot write: name a folder to create, not " +
+                      (name.empty() ? std::string("the root") : "'" + name + "'"));
+  const fs::path parent = clean.has_parent_path() ? clean.parent_path() : fs::path(".");
   const fs::path target = parent / name;
   std::error_code ec_check;
   if (!fs::is_directory(parent, ec_check))
