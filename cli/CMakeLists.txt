@@ -9,7 +9,6 @@ if(NOT TARGET tpgx_codegen)  # codegen/ is left out with explain/ too
 endif()
 add_executable(tpg-explain ${TPGX_CLI_SOURCES})
 target_compile_definitions(tpg-explain PRIVATE TPGX_VERSION="${PROJECT_VERSION}")
-tpgx_precompile(tpg-explain EXTRA <CLI/CLI.hpp>)
 target_link_libraries(tpg-explain PRIVATE tpgx_forest tpgx_tpg tpgx_util CLI11::CLI11 Threads::Threads)
 # Later layers link here as they appear (explain, render, webview).
 target_link_libraries(tpg-explain PRIVATE tpgx_train)

@@ -1,15 +1,16 @@
-# Precompiled third-party headers, for the two targets where they pay (measured, with GCC 12:
-# docs/contributing.md): the command, whose 20 files all parse CLI11, and the test programs,
-# which share one precompiled GoogleTest + JSON header. The libraries have none: there the
-# optimiser, not the parser, takes the time, and a precompiled header per library cost more
-# than it saved. Clang parses these headers quickly enough that a precompiled header did not
-# pay in the sanitizer build, so the default is on for GCC only.
+# Precompiled third-party headers, where they pay (measured with GCC 12: docs/contributing.md):
+# the test programs share one precompiled GoogleTest + JSON header. The libraries and the command
+# have none: there the optimiser, not the parser, takes the time (CLI11's inline code is compiled
+# again in every command file), and a precompiled header per target cost about what it saved,
+# while forcing CLI11 and JSON into files that did not use them. Clang parses these headers
+# quickly enough that a precompiled header did not pay in the sanitizer build, so the default is
+# on for GCC only.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set(tpgx_pch_default ON)
 else()
   set(tpgx_pch_default OFF)
 endif()
-option(TPGX_PCH "Precompile CLI11, GoogleTest and nlohmann/json for the command and the tests" ${tpgx_pch_default})
+option(TPGX_PCH "Precompile GoogleTest and nlohmann/json for the test programs" ${tpgx_pch_default})
 message(STATUS "tpg-explain: precompiled headers ${TPGX_PCH}")
 
 # The standard and JSON headers nearly every file uses.
