@@ -9,6 +9,12 @@ if(NOT TARGET tpgx_codegen)  # codegen/ is left out with explain/ too
 endif()
 add_executable(tpg-explain ${TPGX_CLI_SOURCES})
 target_compile_definitions(tpg-explain PRIVATE TPGX_VERSION="${PROJECT_VERSION}")
+# The sanitizer build compiles the command's own files (option parsing and glue; the work is in
+# the libraries, which keep -O1) at -O0: CLI11's inline code made each file take about 30 s at
+# -O1 with ASan + UBSan against 10 s at -O0 (docs/contributing.md).
+if(TPGX_SANITIZE)
+  target_compile_options(tpg-explain PRIVATE -O0)
+endif()
 target_link_libraries(tpg-explain PRIVATE tpgx_forest tpgx_tpg tpgx_util CLI11::CLI11 Threads::Threads)
 # Later layers link here as they appear (explain, render, webview).
 target_link_libraries(tpg-explain PRIVATE tpgx_train)

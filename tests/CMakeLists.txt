@@ -1,17 +1,23 @@
 # One GoogleTest executable per layer, registered with CTest.
 # Long checks carry the CTest label "long"; `make test` runs every label.
-# Test code itself is compiled at -O1 in every configuration: it only calls into the libraries
-# (which keep the build type's -O3), and -O1 compiles it markedly faster (docs/contributing.md).
+# Test code itself is compiled at -O1 (-O0 in the sanitizer build): it only calls into the
+# libraries, which keep the build's own level, and a lower level compiles it markedly faster
+# (docs/contributing.md; clang with ASan + UBSan takes about 3x longer at -O1 than at -O0).
 # GCC 12 reports std::string concatenations and replaced operator new/delete (test_env_alloc)
 # falsely as out of bounds or mismatched, depending on what it inlined (GCC bug 105329 and
 # relatives); in test code those three warnings are off, since the sanitizer run checks the same
 # accesses for real. Product code keeps every warning.
+if(TPGX_SANITIZE)
+  set(TPGX_TEST_OPT_LEVEL -O0)
+else()
+  set(TPGX_TEST_OPT_LEVEL -O1)
+endif()
 set(TPGX_TEST_WARNING_OPTIONS "")
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set(TPGX_TEST_WARNING_OPTIONS -Wno-array-bounds -Wno-stringop-overflow -Wno-mismatched-new-delete)
 endif()
 function(tpgx_test_settings name)
-  target_compile_options(${name} PRIVATE -O1 ${TPGX_TEST_WARNING_OPTIONS})
+  target_compile_options(${name} PRIVATE ${TPGX_TEST_OPT_LEVEL} ${TPGX_TEST_WARNING_OPTIONS})
   target_link_libraries(${name} PRIVATE tpgx_testkit GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     TPGX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
