@@ -108,8 +108,7 @@ render::GraphUsage exact_pruned_edges(const tpg::Agent& agent, std::size_t root)
 
 // Each program's formula, for DOT labels (definitions on their own lines).
 std::vector<std::string> formula_labels(const tpg::Agent& agent) {
-  const explain::InputNames names =
-      explain::lidar_input_names(static_cast<std::size_t>(agent.observation_size));
+  const explain::InputNames names = explain::agent_input_names(agent);
   std::vector<std::string> labels;
   for (const tpg::Program& p : agent.programs) {
     const explain::FormulaText text =

@@ -73,9 +73,11 @@ render::ImportanceChartInput importance_from_stats(const std::string& path) {
       forest::forest_config_from_json(r["env"].json(), path + " (field 'env')");
   const JsonReader m = r["importance"];
   const JsonReader beams = m["beams"];
-  const std::size_t n = beams.array_size(static_cast<std::size_t>(env.n_lidar_beams));
-  const explain::InputNames names = explain::lidar_input_names(n);
+  const std::size_t n = beams.array_size(static_cast<std::size_t>(env.observation_size()));
+  const explain::InputNames names =
+      explain::lidar_input_names(static_cast<std::size_t>(env.n_lidar_beams), env.previous_scan);
   render::ImportanceChartInput in;
+  in.polar = !env.previous_scan;  // a rose shows one scan; two are drawn as bars
   in.decisions = m["decisions"].uint64();
   in.title = "Beam importance over " + std::to_string(in.decisions) + " decisions";
   for (std::size_t b = 0; b < n; ++b) {

@@ -41,7 +41,7 @@ int run_select(const SelectOptions& o) {
   const forest::ForestConfig env = forest::load_forest_config(o.env);
   const SeedRange seeds = parse_seed_range(o.seeds, "--seeds");
   const tpg::CheckpointContents ck = tpg::read_checkpoint_contents(o.checkpoint);
-  if (ck.population.graph.observation_size != env.n_lidar_beams ||
+  if (ck.population.graph.observation_size != env.observation_size() ||
       static_cast<int>(ck.population.graph.actions.size()) != env.nb_actions)
     throw ConfigError(o.checkpoint +
                       ": field 'population': its observation size or action count "

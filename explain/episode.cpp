@@ -15,9 +15,7 @@ tpg::VertexRef root_vertex(const tpg::Agent& agent, std::uint32_t root) {
 void check_agent_fits(const tpg::Agent& agent, const env::EnvConfig& config) {
   if (agent.observation_size != config.observation_size())
     throw ConfigError("the agent reads " + std::to_string(agent.observation_size) +
-                      " inputs but the environment has " +
-                      std::to_string(config.observation_size()) +
-                      (config.is_forest() ? " LiDAR beams (n_lidar_beams)" : " beams (n_beams)"));
+                      " inputs but the environment has " + config.observation_description());
   for (std::size_t v = 0; v < agent.actions.size(); ++v) {
     const int id = agent.actions[v].id;
     if (id < 0 || id >= config.nb_actions())

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/util/json_config.hpp"
+
 namespace tpgx::explain {
 
 std::string InputNames::name(std::size_t input) const { return prefix + std::to_string(input); }
@@ -11,7 +13,7 @@ std::string InputNames::label(std::size_t input) const {
   return name(input) + " (" + directions[input] + ")";
 }
 
-InputNames lidar_input_names(std::size_t beams) {
+InputNames lidar_input_names(std::size_t beams, bool previous_scan) {
   static const char* const kCompass[] = {"right", "fwd-right", "fwd",  "fwd-left",
                                          "left",  "back-left", "back", "back-right"};
   InputNames names;
@@ -21,6 +23,9 @@ InputNames lidar_input_names(std::size_t beams) {
     const std::size_t sector = (16 * i + beams) / (2 * beams) % 8;
     names.directions.emplace_back(kCompass[sector]);
   }
+  if (previous_scan)
+    for (std::size_t i = 0; i < beams; ++i)
+      names.directions.push_back(names.directions[i] + ", previous scan");
   return names;
 }
 
@@ -35,8 +40,24 @@ InputNames corridor_input_names(std::size_t beams) {
 }
 
 InputNames env_input_names(const env::EnvConfig& config) {
-  const auto n = static_cast<std::size_t>(config.observation_size());
-  return config.is_forest() ? lidar_input_names(n) : corridor_input_names(n);
+  const auto n = static_cast<std::size_t>(config.scan_size());
+  return config.is_forest() ? lidar_input_names(n, config.previous_scan())
+                            : corridor_input_names(n);
+}
+
+InputNames agent_input_names(const tpg::Agent& agent) {
+  const auto inputs = static_cast<std::size_t>(agent.observation_size);
+  const auto recorded = agent.provenance.find("environment");
+  if (recorded != agent.provenance.end() && recorded->is_object()) {
+    try {
+      const env::EnvConfig config = env::env_config_from_json(*recorded, "provenance");
+      if (static_cast<std::size_t>(config.observation_size()) == inputs)
+        return env_input_names(config);
+    } catch (const ConfigError&) {
+      // A provenance this build cannot read names nothing: fall back to the LiDAR's names.
+    }
+  }
+  return lidar_input_names(inputs);
 }
 
 InputNames generic_input_names() { return InputNames{}; }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/env/env_config.hpp"
+#include "core/tpg/agent.hpp"
 
 namespace tpgx::explain {
 
@@ -22,12 +23,17 @@ struct InputNames {
 // The drone forest's LiDAR: beam i points 360 i / n degrees counter-clockwise from +x (right),
 // +y is forward; the direction is the nearest of eight: "right", "fwd-right", "fwd", "fwd-left",
 // "left", "back-left", "back", "back-right".
-InputNames lidar_input_names(std::size_t beams);
+// With `previous_scan` (ForestConfig::previous_scan) inputs beams..2 beams - 1 are the previous
+// scan's beams 0..beams - 1: "b90 (fwd, previous scan)" for beam 18 of 72.
+InputNames lidar_input_names(std::size_t beams, bool previous_scan = false);
 // The corridor's beams: beam i points 180 i / (n - 1) degrees counter-clockwise from +x, from
 // "right" through "fwd" to "left" (the nearest of five).
 InputNames corridor_input_names(std::size_t beams);
 // The names of an environment's inputs (the forest's LiDAR, the corridor's beams).
 InputNames env_input_names(const env::EnvConfig& config);
+// The names of an agent's inputs from the environment its provenance records, else the LiDAR's
+// for its observation size (agents made before provenance held an environment).
+InputNames agent_input_names(const tpg::Agent& agent);
 // Inputs of an environment explain/ knows nothing about: "x0", "x1", ...
 InputNames generic_input_names();
 

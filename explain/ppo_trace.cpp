@@ -15,9 +15,7 @@ EpisodeTrace trace_ppo_episode(const ppo::PpoModel& model, const env::EnvConfig&
                                std::uint64_t seed) {
   if (model.policy.inputs() != config.observation_size())
     throw ConfigError("the PPO model reads " + std::to_string(model.policy.inputs()) +
-                      " inputs but the environment has " +
-                      std::to_string(config.observation_size()) +
-                      (config.is_forest() ? " LiDAR beams (n_lidar_beams)" : " beams (n_beams)"));
+                      " inputs but the environment has " + config.observation_description());
   if (model.policy.outputs() != config.nb_actions())
     throw ConfigError("the PPO model has " + std::to_string(model.policy.outputs()) +
                       " actions but the environment has " + std::to_string(config.nb_actions()) +

@@ -116,11 +116,15 @@ ojson steps_json(const ReportParts& p) {
     j["y"] = std::move(y);
     j["time"] = std::move(time);
     // Distances are only drawn: a byte per beam (range / 255 resolution).
+    // Only the current scan is drawn: with previous_scan a row's second half (the scan before)
+    // is the previous row's first.
+    const auto beams = static_cast<std::size_t>(t.config.scan_size());
     std::vector<std::uint8_t> distances;
-    distances.reserve(n * t.observation_size);
-    for (double d : t.distances)
-      distances.push_back(static_cast<std::uint8_t>(
-          std::lround(std::clamp(d / t.config.reading_range(), 0.0, 1.0) * 255)));
+    distances.reserve(n * beams);
+    for (std::size_t k = 0; k < n; ++k)
+      for (double d : t.distance(k).first(beams))
+        distances.push_back(static_cast<std::uint8_t>(
+            std::lround(std::clamp(d / t.config.reading_range(), 0.0, 1.0) * 255)));
     j["distances"] = base64_encode(distances.data(), distances.size());
   }
   if (t.policy == explain::TracePolicy::kTpg) {
@@ -294,9 +298,11 @@ ojson report_data(const ReportParts& p) {
   const explain::InputNames names = explain::trace_input_names(t);
   j["names"] = ojson{{"prefix", names.prefix}, {"directions", names.directions}};
   // The LiDAR fan is drawn on the forest's trajectory picture only.
-  j["lidar"] = t.has_environment ? ojson{{"beams", t.observation_size},
+  j["lidar"] = t.has_environment ? ojson{{"beams", t.config.scan_size()},
                                          {"range", exact(t.config.reading_range())}}
                                  : ojson(nullptr);
+  // With previous_scan the agent reads two scans: "inputs" (written only then) counts them.
+  if (t.has_environment && t.config.previous_scan()) j["lidar"]["inputs"] = t.observation_size;
   // What to draw: the forest's beams cover a full turn (no field, so its data stay as they
   // were); the corridor's a half fan from right to left (docs/corridor-format.md).
   if (t.has_environment && t.config.corridor()) j["lidar"]["fan_degrees"] = 180;

@@ -28,8 +28,26 @@ const forest::ForestConfig& EnvConfig::require_forest(const std::string& what) c
 }
 
 int EnvConfig::observation_size() const {
+  return visit(Overloaded{[](const forest::ForestConfig& c) { return c.observation_size(); },
+                          [](const corridor::CorridorConfig& c) { return c.n_beams; }});
+}
+
+int EnvConfig::scan_size() const {
   return visit(Overloaded{[](const forest::ForestConfig& c) { return c.n_lidar_beams; },
                           [](const corridor::CorridorConfig& c) { return c.n_beams; }});
+}
+
+bool EnvConfig::previous_scan() const {
+  const forest::ForestConfig* f = forest();
+  return f && f->previous_scan;
+}
+
+std::string EnvConfig::observation_description() const {
+  const std::string beams = std::to_string(scan_size());
+  if (!is_forest()) return beams + " beams (n_beams)";
+  if (!previous_scan()) return beams + " LiDAR beams (n_lidar_beams)";
+  return std::to_string(observation_size()) + " inputs (" + beams +
+         " LiDAR beams (n_lidar_beams) and the previous scan's)";
 }
 
 int EnvConfig::nb_actions() const {

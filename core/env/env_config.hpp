@@ -36,7 +36,13 @@ class EnvConfig {
   // The forest's config; throws tpgx::ConfigError saying that `what` needs a drone forest.
   const forest::ForestConfig& require_forest(const std::string& what) const;
 
-  int observation_size() const;  // LiDAR beams, corridor beams
+  int observation_size() const;  // values an agent reads: scan_size(), twice with previous_scan()
+  int scan_size() const;         // readings of one scan: LiDAR beams, corridor beams
+  // The forest's previous_scan (the observation holds two scans); false for the corridor.
+  bool previous_scan() const;
+  // What observation_size() counts, for messages: "72 LiDAR beams (n_lidar_beams)",
+  // "144 inputs (72 LiDAR beams (n_lidar_beams) and the previous scan's)", "5 beams (n_beams)".
+  std::string observation_description() const;
   int nb_actions() const;
   int max_steps() const;
   double reading_range() const;  // metres: an observation is reading / range

@@ -30,7 +30,9 @@ class Episode {
   // Applies an action. Throws std::logic_error when done, std::out_of_range for a bad action.
   virtual Outcome step(int action) = 0;
   virtual const double* observation() const = 0;  // config().observation_size() values, [0, 1]
-  virtual const double* readings() const = 0;     // the same in metres (observation * range)
+  // The observation in metres (observation * range; the current scan is the first
+  // config().scan_size() values).
+  virtual const double* readings() const = 0;
   virtual Outcome outcome() const = 0;
   bool done() const { return outcome() != Outcome::Running; }
   virtual int steps() const = 0;

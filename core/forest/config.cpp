@@ -61,6 +61,7 @@ ForestConfig forest_config_from_json(const nlohmann::json& json, const std::stri
     c.tpg_score = TpgScore::kProgress;
   else if (score != "study")
     f.fail("tpg_score", "expected \"study\" or \"progress\", got \"" + score + "\"");
+  f.read("previous_scan", c.previous_scan);
   f.reject_unknown();
 
   // The UAV starts at the origin: it must start inside the area, below the goal line.
@@ -124,6 +125,7 @@ nlohmann::json forest_config_to_json(const ForestConfig& c) {
   };
   // Written only when not the study's, so configs and provenance made before it read the same.
   if (c.tpg_score == TpgScore::kProgress) j["tpg_score"] = "progress";
+  if (c.previous_scan) j["previous_scan"] = true;
   return j;
 }
 

@@ -39,9 +39,15 @@ struct ForestConfig {
   double max_tree_speed = 1;  // m/s, moving trees' speed bound (our own field)
   int max_steps = 1200;       // truncation (our own field)
   TpgScore tpg_score = TpgScore::kStudy;  // training score of TPG episodes (our own field)
+  // Agents observe the scan before the current one too (our own field): one scan cannot show
+  // how trees move. The observation is then [current scan, previous scan], 2 n_lidar_beams
+  // values; at an episode's first step the previous scan repeats the first.
+  bool previous_scan = false;
 
   double goal_y() const { return y_lim.max - 2; }
   bool is_dynamic() const { return y_static_limit < y_lim.max; }
+  // Values an agent observes per step: the scan, and the previous scan with previous_scan.
+  int observation_size() const { return previous_scan ? 2 * n_lidar_beams : n_lidar_beams; }
   bool operator==(const ForestConfig&) const = default;
 };
 

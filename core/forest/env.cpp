@@ -27,8 +27,8 @@ std::size_t max_forest_size(const ForestConfig& c) {
 ForestEnv::ForestEnv(const ForestConfig& config)
     : config_(config),
       lidar_(config),
-      distances_(config.n_lidar_beams),
-      observation_(config.n_lidar_beams) {
+      distances_(config.observation_size()),
+      observation_(config.observation_size()) {
   trees_.reserve(max_forest_size(config));
   commands_.reserve(config.nb_actions);
   for (int a = 0; a < config.nb_actions; ++a) commands_.push_back(action_velocity(config, a));
@@ -46,9 +46,17 @@ void ForestEnv::reset(std::uint64_t seed) {
   outcome_ = Outcome::Running;
   last_ppo_reward_ = 0;
   scan();
+  if (config_.previous_scan) keep_as_previous_scan();  // no scan before the first: repeat it
+}
+
+void ForestEnv::keep_as_previous_scan() {
+  const int n = config_.n_lidar_beams;
+  std::copy_n(distances_.data(), n, distances_.data() + n);
+  std::copy_n(observation_.data(), n, observation_.data() + n);
 }
 
 void ForestEnv::scan() {
+  if (config_.previous_scan) keep_as_previous_scan();
   lidar_.scan(trees_, uav_.x, uav_.y, distances_.data());
   const int n = lidar_.beams();
   for (int i = 0; i < n; ++i) observation_[i] = distances_[i] / config_.lidar_range;

@@ -36,7 +36,9 @@ class ForestEnv {
   // action outside [0, nb_actions).
   Outcome step(int action);
 
-  const double* observation() const { return observation_.data(); }    // distance / range, [0, 1]
+  // config().observation_size() values: the scan (distance / range, [0, 1]), then the
+  // previous-scan block when config().previous_scan asks for one.
+  const double* observation() const { return observation_.data(); }
   const double* lidar_distances() const { return distances_.data(); }  // metres
   double x() const { return uav_.x; }
   double y() const { return uav_.y; }
@@ -59,6 +61,7 @@ class ForestEnv {
 
  private:
   void scan();
+  void keep_as_previous_scan();  // copies the current scan into the previous-scan block
 
   ForestConfig config_;
   Lidar lidar_;

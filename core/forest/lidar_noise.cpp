@@ -21,12 +21,17 @@ void validate_lidar_noise(const LidarNoise& noise, const std::string& sigma_name
     throw ConfigError(dropout_name + ": the dropout probability must be in [0, 1]");
 }
 
-NoisyLidar::NoisyLidar(const LidarNoise& noise, int beams, double range)
-    : noise_(noise), range_(range), observation_(static_cast<std::size_t>(beams)) {}
+NoisyLidar::NoisyLidar(const LidarNoise& noise, int beams, double range, bool previous_scan)
+    : noise_(noise),
+      beams_(beams),
+      range_(range),
+      previous_scan_(previous_scan),
+      observation_(static_cast<std::size_t>(previous_scan ? 2 * beams : beams)) {}
 
 void NoisyLidar::reset(std::uint64_t seed) {
   rng_.reseed(hash_seq({kNoiseStream, noise_.seed, seed}));
   has_spare_ = false;
+  first_scan_ = true;
 }
 
 double NoisyLidar::normal() {
@@ -47,13 +52,18 @@ double NoisyLidar::normal() {
 }
 
 const double* NoisyLidar::observe(const double* distances) {
-  for (std::size_t i = 0; i < observation_.size(); ++i) {
+  const auto n = static_cast<std::size_t>(beams_);
+  double* const previous = observation_.data() + n;
+  if (previous_scan_ && !first_scan_) std::copy_n(observation_.data(), n, previous);
+  for (std::size_t i = 0; i < n; ++i) {
     const double z = normal();
     const bool dropped = rng_.uniform01() < noise_.dropout;
     // sigma 0 adds exactly 0, so the observation is then the simulator's own, bit for bit.
     const double d = std::clamp(distances[i] + noise_.sigma * z, 0.0, range_);
     observation_[i] = dropped ? 1.0 : d / range_;
   }
+  if (previous_scan_ && first_scan_) std::copy_n(observation_.data(), n, previous);
+  first_scan_ = false;
   return observation_.data();
 }
 

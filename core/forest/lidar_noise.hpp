@@ -29,17 +29,23 @@ void validate_lidar_noise(const LidarNoise& noise, const std::string& sigma_name
 // (common random numbers: curves over sigma are smooth).
 class NoisyLidar {
  public:
-  NoisyLidar(const LidarNoise& noise, int beams, double range);
+  // `previous_scan`: the observation also holds the previous noisy scan after the current one
+  // (ForestConfig::previous_scan), the first one repeated at an episode's first step.
+  NoisyLidar(const LidarNoise& noise, int beams, double range, bool previous_scan = false);
   // Starts the stream of the episode of forest `seed`.
   void reset(std::uint64_t seed);
-  // The noisy observation (distance / range, in [0, 1]) of the true distances (metres).
+  // The noisy observation (distance / range, in [0, 1]) of the true distances (metres, `beams`
+  // values; with previous_scan, the previous noisy scan follows).
   const double* observe(const double* distances);
 
  private:
   double normal();  // Marsaglia's polar method (sqrt and log only)
 
   LidarNoise noise_;
+  int beams_;
   double range_;
+  bool previous_scan_;
+  bool first_scan_ = true;  // of the episode
   Rng rng_;
   bool has_spare_ = false;
   double spare_ = 0;

@@ -47,7 +47,8 @@ EvalSummary evaluate(const env::EnvConfig& config, std::uint64_t first, std::uin
     using Episode = std::remove_reference_t<decltype(chosen)>;
     pool.parallel_for(s.episodes.size(), [&](int) {
       return [&, episode = make_episode<Episode>(config), policy = make_policy(),
-              noisy = forest::NoisyLidar(noise, config.observation_size(), config.reading_range())](
+              noisy = forest::NoisyLidar(noise, config.scan_size(), config.reading_range(),
+                                         config.previous_scan())](
                  std::size_t i) mutable {
         s.episodes[i] = run_episode(episode, first + i, policy, noise.active() ? &noisy : nullptr);
       };

@@ -25,7 +25,7 @@ ForestBatch::ForestBatch(const forest::ForestConfig& config,
 void ForestBatch::write(std::size_t i, const BatchOutput& out, double reward,
                         std::int64_t action) const {
   const forest::ForestEnv& e = envs_[i];
-  const std::size_t width = static_cast<std::size_t>(config_.n_lidar_beams);
+  const std::size_t width = static_cast<std::size_t>(config_.observation_size());
   std::memcpy(out.observations + i * width, e.observation(), width * sizeof(double));
   out.rewards[i] = reward;
   out.terminated[i] =

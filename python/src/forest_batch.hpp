@@ -49,7 +49,7 @@ class ForestBatch {
               RewardKind reward, bool autoreset);
 
   std::size_t size() const { return envs_.size(); }
-  int observation_size() const { return config_.n_lidar_beams; }
+  int observation_size() const { return config_.observation_size(); }
   const forest::ForestConfig& config() const { return config_; }
   const forest::ForestEnv& env(std::size_t i) const { return envs_[i]; }
 

@@ -199,11 +199,11 @@ class PyPpoModel {
   }
   py::object evaluate(py::handle config, py::handle seeds, int threads) const {
     const forest::ForestConfig c = config_argument(config);
-    if (c.n_lidar_beams != observation_size() || c.nb_actions < nb_actions())
+    if (c.observation_size() != observation_size() || c.nb_actions < nb_actions())
       throw ConfigError("config: the model reads " + std::to_string(observation_size()) +
                         " inputs and chooses among " + std::to_string(nb_actions()) +
-                        " actions, the environment has " + std::to_string(c.n_lidar_beams) +
-                        " beams and " + std::to_string(c.nb_actions) + " actions");
+                        " actions, the environment has " + std::to_string(c.observation_size()) +
+                        " inputs and " + std::to_string(c.nb_actions) + " actions");
     return evaluation(c, seed_range_argument(seeds), make_policy_, threads);
   }
   const ppo::PpoModel& model() const { return *model_; }

@@ -49,7 +49,7 @@ class PyForestEnv {
   PyForestEnv(py::handle config, const std::string& reward, bool copy)
       : config_(config_argument(config)),
         batch_(config_, {0}, reward_kind_from_name(reward), /*autoreset=*/false),
-        buffers_(1, config_.n_lidar_beams),
+        buffers_(1, config_.observation_size()),
         strings_(config_),
         copy_(copy),
         observation_view_(read_only_view(buffers_.observations.attr("reshape")(-1))) {
@@ -107,7 +107,7 @@ class PyForestEnv {
  private:
   py::object observation() const {
     if (!copy_) return observation_view_;
-    return py::array_t<double>(config_.n_lidar_beams, buffers_.out.observations);
+    return py::array_t<double>(config_.observation_size(), buffers_.out.observations);
   }
 
   py::dict info(bool after_step) const {
@@ -148,7 +148,7 @@ class PyVectorForestEnv {
       : config_(config_argument(config)),
         n_(checked_count(n)),
         batch_(config_, initial_seeds(seeds, n), reward_kind_from_name(reward), true),
-        buffers_(n, config_.n_lidar_beams),
+        buffers_(n, config_.observation_size()),
         strings_(config_),
         pool_(checked_threads(threads, n)),
         copy_(copy) {}

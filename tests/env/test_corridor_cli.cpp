@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/util/atomic_file.hpp"
 #include "tests/common/cli.hpp"
+#include "tests/common/trained_agent_suite.hpp"
 
 namespace tpgx {
 namespace {
@@ -23,38 +23,15 @@ std::string corridor() {
   return shell_word((fs::path(TPGX_SOURCE_DIR) / "examples" / "envs" / "corridor.json").string());
 }
 
-// A small run: 40 generations of 100 roots train in about a second.
-constexpr const char* kParams = R"({
-  "nbGenerations": 40, "maxNbActionsPerEval": 60, "nbIterationsPerPolicyEvaluation": 5,
-  "archiveSize": 50, "nbRegisters": 8,
-  "mutation": {"tpg": {"nbRoots": 100, "maxInitOutgoingEdges": 3, "maxOutgoingEdges": 5},
-               "prog": {"maxProgramSize": 20}}
-})";
 
-class CorridorCli : public ::testing::Test {
+class CorridorCli : public testing::TrainedAgentSuite<CorridorCli> {
  protected:
   static void SetUpTestSuite() {
-    scratch_ = new testing::ScratchDir("corridor_cli");
-    write_file_atomic(*scratch_ / "params.json", kParams);
-    trained_ =
-        run_cli(scratch_->path(), "train --env " + corridor() + " --params " + path("params.json") +
-                                      " --seed 3 --threads 2 -o " + path("agent.json"));
+    // A small run: 40 generations of 100 roots train in about a second.
+    train_once("corridor_cli", testing::small_run_params(40, 100, 60, 5),
+               "--env " + corridor() + " --seed 3 --threads 2");
   }
-  static void TearDownTestSuite() {
-    delete scratch_;
-    scratch_ = nullptr;
-  }
-  static std::string path(const std::string& name) {
-    return shell_word((*scratch_ / name).string());
-  }
-  static CliResult cli(const std::string& args) { return run_cli(scratch_->path(), args); }
-  static nlohmann::json json_of(const CliResult& r) { return nlohmann::json::parse(r.out); }
-
-  static testing::ScratchDir* scratch_;
-  static CliResult trained_;
 };
-testing::ScratchDir* CorridorCli::scratch_ = nullptr;
-CliResult CorridorCli::trained_;
 
 TEST_F(CorridorCli, TrainsAnAgentThatReachesTheGoal) {
   ASSERT_EQ(trained_.code, 0) << trained_.err;

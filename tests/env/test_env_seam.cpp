@@ -168,5 +168,19 @@ TEST(Evaluate, RunsTheCorridorThroughTheSeam) {
   EXPECT_EQ(one.goals + one.collisions + one.truncations, 50);
 }
 
+// What the seam tells of a forest whose agents read the previous scan too.
+TEST(EnvSeam, PreviousScanDoublesTheObservationNotTheScan) {
+  forest::ForestConfig f;
+  EXPECT_EQ(EnvConfig(f).observation_description(), "72 LiDAR beams (n_lidar_beams)");
+  f.previous_scan = true;
+  const EnvConfig c(f);
+  EXPECT_TRUE(c.previous_scan());
+  EXPECT_EQ(c.observation_size(), 144);
+  EXPECT_EQ(c.scan_size(), 72);
+  EXPECT_EQ(c.observation_description(),
+            "144 inputs (72 LiDAR beams (n_lidar_beams) and the previous scan's)");
+  EXPECT_FALSE(EnvConfig(corridor::CorridorConfig{}).previous_scan());
+}
+
 }  // namespace
 }  // namespace tpgx::env

@@ -230,6 +230,11 @@ TEST(Formula, FoldsNamesAndRounds) {
   EXPECT_EQ(names.label(36), "b36 (left)");
   EXPECT_EQ(names.label(9), "b9 (fwd-right)");
   EXPECT_EQ(generic_input_names().label(5), "x5");
+  // With previous_scan, inputs 72..143 are the scan before: b90 is beam 18 of that scan.
+  const InputNames twice = lidar_input_names(72, true);
+  EXPECT_EQ(twice.label(18), "b18 (fwd)");
+  EXPECT_EQ(twice.label(90), "b90 (fwd, previous scan)");
+  EXPECT_EQ(twice.label(143), "b143 (right, previous scan)");
 }
 
 TEST(Formula, SubtractionOfANegativeConstantReadsAsAnAddition) {

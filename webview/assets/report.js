@@ -105,6 +105,8 @@
   const programs = data.programs || {};
   const distanceBytes = fromEpisode ? unpackBytes(columns.distances) : new Uint8Array(0);
   const beamCount = data.lidar ? data.lidar.beams : names.directions.length;
+  // Inputs of the agent: the beams, or twice as many when it also reads the previous scan.
+  const inputCount = data.lidar && data.lidar.inputs ? data.lidar.inputs : beamCount;
   // Bids (report_data.cpp): a dictionary of distinct (program, bid) values, and per step, for the
   // first edge of each program that reads a beam, an index into it; programs that read no beam
   // bid the constant of the programs table.
@@ -613,7 +615,7 @@
       'over ' + points + ' points') + ', completeness error ' +
       fmt(error) + ' (tolerance ' + fmt(tolerance) + ')' + (hasShapley ? '; Shapley values sampled over ' +
       permutations + ' permutations (± standard error).' : '; no Shapley values at this step (see --ppo-shapley-steps).')));
-    const n = beamCount;
+    const n = inputCount;
     const srow = ppoShapleyRow.get(k);
     const ig = ppoIg.subarray(i * n, (i + 1) * n);
     const sh = srow !== undefined ? ppoShapley.subarray(srow * n, (srow + 1) * n) : null;
@@ -624,7 +626,7 @@
     for (const b of order) { largestIg = Math.max(largestIg, Math.abs(ig[b])); if (sh) largestSh = Math.max(largestSh, Math.abs(sh[b])); }
     const s = step(k);
     tbody.replaceChildren(...order.map((b) => row([el('td', inputLabel(b)),
-      el('td', fromEpisode ? short(s.distances[b]) + ' m' : ''), el('td', short(ig[b])), bar(ig[b], largestIg),
+      el('td', fromEpisode && b < beamCount ? short(s.distances[b]) + ' m' : ''), el('td', short(ig[b])), bar(ig[b], largestIg),
       el('td', sh ? short(sh[b]) + ' ± ' + short(se[b]) : ''), sh ? bar(sh[b], largestSh) : el('td')])));
   }
 
