@@ -48,7 +48,11 @@ for seed in $SEEDS; do
 done
 cp "$OUT/agents/$TAG-$best_seed.json" "$OUT/agents/$TAG.json"
 echo "$TAG: kept seed $best_seed (validation $best_acc%)" | tee -a "$OUT/logs/selection.txt" >&2
-for env in static50 static100 dynamic; do
+# The kept agent on the study's forests 0..99 of the three forests; a variant setup (e.g.
+# dynamic_previous_scan, whose agents read 144 inputs) on its own forest only.
+envs="static50 static100 dynamic"
+case $SETUP in static50 | static100 | dynamic) ;; *) envs=$SETUP ;; esac
+for env in $envs; do
   "$CLI" eval "$OUT/agents/$TAG.json" --env "examples/envs/$env.json" --seeds 0..99 > "$OUT/logs/eval_${TAG}_on_$env.txt"
   echo "$TAG on $env: $(tail -n 1 "$OUT/logs/eval_${TAG}_on_$env.txt")"
 done
