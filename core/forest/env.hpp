@@ -39,7 +39,7 @@ class ForestEnv {
   // config().observation_size() values: the scan (distance / range, [0, 1]), then the
   // previous-scan block when config().previous_scan asks for one.
   const double* observation() const { return observation_.data(); }
-  const double* lidar_distances() const { return distances_.data(); }  // metres
+  const double* lidar_distances() const { return distances_.data(); }  // the same in metres
   double x() const { return uav_.x; }
   double y() const { return uav_.y; }
   double vx() const { return uav_.vx; }

@@ -11,10 +11,10 @@ from . import _core
 from . import spaces
 
 
-
 def _observation_size(config):
     """Values per observation: the LiDAR beams, twice with "previous_scan" (the scan before)."""
     return config["n_lidar_beams"] * (2 if config.get("previous_scan", False) else 1)
+
 
 class ForestEnv(spaces.env_base()):
     """One drone-forest environment.

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import tpg_explain as tx
-from conftest import AGENT50, STATIC50
+from conftest import AGENT50, DYNAMIC, ENVS, STATIC50
 
 LEFT_FULL = 19  # "left 1.0 m/s": flies out of the area's left side (a collision)
 
@@ -216,3 +216,27 @@ def test_step_after_the_end_is_an_error():
         env.step(0)
     env.reset()
     env.step(0)  # a new episode runs
+
+
+def test_previous_scan_doubles_the_observation():
+    """With "previous_scan" the observation is the scan, then the scan before it (the first one
+    repeated after reset), and the spaces say so; the episode is the plain forest's."""
+    env = tx.ForestEnv(ENVS / "dynamic_previous_scan.json")
+    plain = tx.ForestEnv(DYNAMIC)
+    assert env.observation_space.shape == (144,)
+    obs, _ = env.reset(seed=4)
+    first, _ = plain.reset(seed=4)
+    assert obs.shape == (144,) and env.observation_space.contains(obs)
+    assert np.array_equal(obs[:72], first) and np.array_equal(obs[72:], first)
+    last = first
+    for action in [9, 9, 19, 35, 9, 9]:
+        obs, _, terminated, truncated, info = env.step(action)
+        scan, _, _, _, plain_info = plain.step(action)
+        assert np.array_equal(obs[:72], scan) and np.array_equal(obs[72:], last)
+        assert info["x"] == plain_info["x"] and info["y"] == plain_info["y"]
+        last = scan
+        if terminated or truncated:
+            break
+    venv = tx.VectorForestEnv(ENVS / "dynamic_previous_scan.json", 2)
+    assert venv.single_observation_space.shape == (144,)
+    assert venv.reset(seed=1)[0].shape == (2, 144)
