@@ -51,6 +51,7 @@ set(TPGX_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared speci
 # Developers may leave out layers while they work on lower ones (e.g. -DTPGX_SKIP_LAYERS=render;webview).
 set(TPGX_SKIP_LAYERS "" CACHE STRING "Layers (folders) to leave out of the build")
 include(cmake/precompiled_headers.cmake)
+include(cmake/unity.cmake)
 include(python/find_python.cmake)  # TPGX_PYTHON; before the libraries (they become PIC)
 add_subdirectory(core)
 foreach(layer explain render webview codegen)

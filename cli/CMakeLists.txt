@@ -7,7 +7,18 @@ endforeach()
 if(NOT TARGET tpgx_codegen)  # codegen/ is left out with explain/ too
   list(FILTER TPGX_CLI_SOURCES EXCLUDE REGEX "/cmd_codegen[^/]*\\.cpp$")
 endif()
+# The two files with a `using namespace tpgx::explain` go last: in a unity batch the directive
+# would reach the files after it (cmake/unity.cmake).
+foreach(last cmd_explain.cpp cmd_explain_whatif.cpp)
+  if(${CMAKE_CURRENT_SOURCE_DIR}/${last} IN_LIST TPGX_CLI_SOURCES)
+    list(REMOVE_ITEM TPGX_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${last})
+    list(APPEND TPGX_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${last})
+  endif()
+endforeach()
 add_executable(tpg-explain ${TPGX_CLI_SOURCES})
+# Each of the 20 files spent most of its time on CLI11's inline code (docs/contributing.md):
+# two units of 10 compile it twice instead of 20 times and still keep both cores busy.
+tpgx_unity(tpg-explain BATCH 10)
 target_compile_definitions(tpg-explain PRIVATE TPGX_VERSION="${PROJECT_VERSION}")
 # The sanitizer build compiles the command's own files (option parsing and glue; the work is in
 # the libraries, which keep -O1) at -O0: CLI11's inline code made each file take about 30 s at

@@ -216,7 +216,7 @@ void register_agent_commands(CLI::App& app, Registry& registry) {
   bact->add_option("--seconds", o->seconds, "measuring time (default 2)");
 }
 
-const CommandRegistrar kReg(20, register_agent_commands);
+const CommandRegistrar kAgentCommands(20, register_agent_commands);
 
 }  // namespace
 }  // namespace tpgx::cli

@@ -148,7 +148,7 @@ void register_codegen_commands(CLI::App& app, Registry& registry) {
   c->add_flag("--json", a->json, "the report as JSON (docs/codegen.md)");
 }
 
-const CommandRegistrar kReg(55, register_codegen_commands);
+const CommandRegistrar kCodegenCommands(55, register_codegen_commands);
 
 }  // namespace
 }  // namespace tpgx::cli

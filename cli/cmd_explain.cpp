@@ -565,7 +565,7 @@ void register_explain_commands(CLI::App& app, Registry& registry) {
   why->add_option("-o,--output", why_args->output, "Also write the JSON document to FILE");
 }
 
-const CommandRegistrar kReg(40, register_explain_commands);
+const CommandRegistrar kExplainCommands(40, register_explain_commands);
 
 }  // namespace
 }  // namespace tpgx::cli

@@ -77,7 +77,7 @@ void register_prune_commands(CLI::App& app, Registry& registry) {
   c->add_flag("--json", o->json, "the prune report as JSON");
 }
 
-const CommandRegistrar kReg(50, register_prune_commands);
+const CommandRegistrar kPruneCommands(50, register_prune_commands);
 
 }  // namespace
 }  // namespace tpgx::cli

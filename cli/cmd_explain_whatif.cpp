@@ -23,8 +23,6 @@ namespace {
 
 using namespace tpgx::explain;
 
-std::string num(double v) { return short_number(v); }
-
 // Writes the JSON document to `output` (atomically) when given, and prints text or JSON.
 void emit(const nlohmann::ordered_json& doc, const std::string& output, bool json,
           const std::string& text) {
@@ -45,8 +43,9 @@ struct WhatifArgs {
 
 std::string outcome_text(const EpisodeTrace& t, const AlternativeOutcome& o) {
   std::string s = forest::outcome_name(o.outcome);
-  s += " after " + std::to_string(o.steps) + " steps, y " + num(o.final_y);
-  if (o.outcome != forest::Outcome::Goal) s += " (goal at " + num(t.config.goal_progress()) + ")";
+  s += " after " + std::to_string(o.steps) + " steps, y " + short_number(o.final_y);
+  if (o.outcome != forest::Outcome::Goal)
+    s += " (goal at " + short_number(t.config.goal_progress()) + ")";
   return s;
 }
 
@@ -67,7 +66,7 @@ std::string whatif_text(const EpisodeTrace& t, const WhatifResult& r, double sec
     out << "point of no return: none (the episode did not end in a collision)\n";
   } else if (p.found) {
     out << "point of no return: step " << p.step << (p.at_or_before ? " or earlier" : "") << " (t "
-        << num(t.steps[p.step].time) << " s, y " << num(t.steps[p.step].y)
+        << short_number(t.steps[p.step].time) << " s, y " << short_number(t.steps[p.step].y)
         << "): from it on, no single alternative avoids the collision\n";
   } else if (p.last_step_rescuable) {
     out << "point of no return: none: even the last decision (step " << p.last_rescue_step
@@ -91,12 +90,12 @@ std::string whatif_text(const EpisodeTrace& t, const WhatifResult& r, double sec
     const StepWhatif& s = r.steps[i];
     const auto& own = s.alternatives[static_cast<std::size_t>(s.agent_action)];
     const auto& best = s.alternatives[static_cast<std::size_t>(s.best_action)];
-    out << "  step " << s.step << ": importance " << num(s.importance) << ", final y spread "
-        << num(s.distance_spread) << " m; agent " << action_text(t, s.agent_action) << " -> "
-        << outcome_text(t, own) << "; best " << action_text(t, s.best_action) << " -> "
-        << outcome_text(t, best)
+    out << "  step " << s.step << ": importance " << short_number(s.importance)
+        << ", final y spread " << short_number(s.distance_spread) << " m; agent "
+        << action_text(t, s.agent_action) << " -> " << outcome_text(t, own) << "; best "
+        << action_text(t, s.best_action) << " -> " << outcome_text(t, best)
         << (s.agent_among_best ? "; the agent's action is among the best"
-                               : "; regret " + num(s.regret))
+                               : "; regret " + short_number(s.regret))
         << "\n";
   }
   std::size_t among = 0;
@@ -106,7 +105,7 @@ std::string whatif_text(const EpisodeTrace& t, const WhatifResult& r, double sec
   const RolloutCounts& c = r.counts;
   out << "rollouts: " << c.alternatives << " alternatives, " << c.rollouts << " played out ("
       << c.shared << " shared a rollout, " << c.rejoined << " rejoined the recorded trajectory), "
-      << c.simulated_steps << " environment steps, " << num(seconds) << " s"
+      << c.simulated_steps << " environment steps, " << short_number(seconds) << " s"
       << (r.shortcuts ? "" : " (plain: no shortcut)") << "\n";
   return out.str();
 }
@@ -155,13 +154,13 @@ std::string robustness_text(const EpisodeTrace& t, const RobustnessSummary& s) {
   static const char* const kNames[] = {"min", "p05", "p25", "median", "p75", "p95", "max"};
   out << "radius (m):";
   for (std::size_t i = 0; i < s.radius.quantiles.size(); ++i)
-    out << (i ? ", " : " ") << kNames[i] << " " << num(s.radius.quantiles[i]);
+    out << (i ? ", " : " ") << kNames[i] << " " << short_number(s.radius.quantiles[i]);
   out << "; exactly 0: " << s.radius.zero_count << ", unbounded (inf): " << s.radius.infinite_count
       << "\n";
   out << "least robust steps:\n";
   for (std::uint32_t k : s.least_robust) {
     const CertifiedRadius& c = s.steps[k];
-    out << "  step " << k << ": " << num(c.radius) << " m";
+    out << "  step " << k << ": " << short_number(c.radius) << " m";
     if (c.limited)
       out << " (the proof fails above it at T" << c.limiting_team << ", edge " << c.limiting_edge
           << ")";
@@ -213,7 +212,7 @@ void register_whatif_commands(CLI::App& app, Registry& registry) {
   robustness->add_option("-o,--output", r->output, "Also write the JSON document to FILE");
 }
 
-const CommandRegistrar kReg(42, register_whatif_commands);
+const CommandRegistrar kWhatifCommands(42, register_whatif_commands);
 
 }  // namespace
 }  // namespace tpgx::cli

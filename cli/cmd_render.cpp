@@ -243,7 +243,7 @@ void register_render_commands(CLI::App& app, Registry& registry) {
   ren->add_option("--size", r->size, "WxH in pixels (default: 40 px per metre)");
 }
 
-const CommandRegistrar kReg(60, register_render_commands);
+const CommandRegistrar kRenderCommands(60, register_render_commands);
 
 }  // namespace
 }  // namespace tpgx::cli

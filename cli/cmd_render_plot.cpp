@@ -140,7 +140,7 @@ void register_plot_commands(CLI::App& app, Registry& registry) {
   importance->add_option("--title", m->title, "chart title");
 }
 
-const CommandRegistrar kReg(65, register_plot_commands);
+const CommandRegistrar kPlotCommands(65, register_plot_commands);
 
 }  // namespace
 }  // namespace tpgx::cli

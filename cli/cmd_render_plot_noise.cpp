@@ -170,7 +170,7 @@ void register_plot_noise_command(CLI::App& app, Registry& registry) {
   noise->add_option("-o,--output", o->output, "SVG file to write")->required();
 }
 
-const CommandRegistrar kReg(66, register_plot_noise_command);
+const CommandRegistrar kPlotNoiseCommand(66, register_plot_noise_command);
 
 }  // namespace
 }  // namespace tpgx::cli

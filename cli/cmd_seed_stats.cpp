@@ -131,7 +131,7 @@ void register_seed_stats_commands(CLI::App& app, Registry& registry) {
   cmd->add_flag("--json", o->json, "the statistics as JSON on stdout");
 }
 
-const CommandRegistrar kReg(37, register_seed_stats_commands);
+const CommandRegistrar kSeedStatsCommands(37, register_seed_stats_commands);
 
 }  // namespace
 }  // namespace tpgx::cli

@@ -128,7 +128,7 @@ void register_select_commands(CLI::App& app, Registry& registry) {
   sel->add_flag("--json", o->json, "the ranking as JSON on stdout");
 }
 
-const CommandRegistrar kReg(35, register_select_commands);
+const CommandRegistrar kSelectCommands(35, register_select_commands);
 
 }  // namespace
 }  // namespace tpgx::cli

@@ -346,7 +346,7 @@ void register_train_commands(CLI::App& app, Registry& registry) {
   eval->add_option("--noise-seed", e->noise.seed, "seed of the noise streams (default 0)");
 }
 
-const CommandRegistrar kReg(30, register_train_commands);
+const CommandRegistrar kTrainCommands(30, register_train_commands);
 
 }  // namespace
 }  // namespace tpgx::cli

@@ -129,7 +129,7 @@ void register_report_commands(CLI::App& app, Registry& registry) {
       ->check(thread_count());
 }
 
-const CommandRegistrar kReg(70, register_report_commands);
+const CommandRegistrar kReportCommands(70, register_report_commands);
 
 }  // namespace
 }  // namespace tpgx::cli

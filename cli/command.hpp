@@ -54,8 +54,9 @@ inline CLI::App* command_family(CLI::App& app, const std::string& name, const st
 }
 
 // A command family registers itself from its own cmd_*.cpp file, so adding a command touches
-// only that file:  static const CommandRegistrar kReg(40, register_trace_commands);
-// `order` fixes the order of commands in --help.
+// only that file:  const CommandRegistrar kTraceCommands(40, register_trace_commands);
+// `order` fixes the order of commands in --help. The registrar and the file's helpers need names
+// of their own: the unity build (cmake/unity.cmake) compiles several cmd_*.cpp files as one.
 using RegisterFn = void (*)(CLI::App&, Registry&);
 struct CommandRegistrar {
   CommandRegistrar(int order, RegisterFn fn);
