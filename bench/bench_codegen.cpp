@@ -57,10 +57,12 @@ struct Case {
   DecideFloat generated_float = nullptr;
 };
 
+#if TPGX_BENCH_GEGELATI_FULL  // only the full graph's case reads the fixtures
 fs::path fixtures() {
   if (const char* env = std::getenv("TPGX_GEGELATI_FIXTURES")) return env;
   return TPGX_DEFAULT_FIXTURES;
 }
+#endif
 
 std::vector<std::uint32_t> every_root(const tpg::Agent& a, bool teams_only) {
   std::vector<std::uint32_t> roots;
