@@ -18,7 +18,7 @@ endforeach()
 add_executable(tpg-explain ${TPGX_CLI_SOURCES})
 # Each of the 20 files spent most of its time on CLI11's inline code (docs/contributing.md):
 # two units of 10 compile it twice instead of 20 times and still keep both cores busy.
-tpgx_unity(tpg-explain BATCH 10)
+tpgx_unity(tpg-explain)
 target_compile_definitions(tpg-explain PRIVATE TPGX_VERSION="${PROJECT_VERSION}")
 # The sanitizer build compiles the command's own files (option parsing and glue; the work is in
 # the libraries, which keep -O1) at -O0: CLI11's inline code made each file take about 30 s at

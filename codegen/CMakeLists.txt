@@ -16,3 +16,4 @@ add_library(tpgx_codegen STATIC
   report.cpp)
 target_include_directories(tpgx_codegen PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tpgx_codegen PUBLIC tpgx_explain tpgx_tpg tpgx_util nlohmann_json::nlohmann_json)
+tpgx_unity(tpgx_codegen)

@@ -33,3 +33,4 @@ target_sources(tpgx_explain PRIVATE interval_bounds.cpp prune.cpp)
 # Explanations that reach the outcome (docs/explain.md): counterfactual rollouts and certified
 # robustness radii.
 target_sources(tpgx_explain PRIVATE whatif.cpp robustness.cpp)
+tpgx_unity(tpgx_explain)

@@ -32,7 +32,7 @@ const char* const kUnreadBeamsStatement =
 namespace {
 
 using ojson = nlohmann::ordered_json;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kAttributionInf = std::numeric_limits<double>::infinity();
 
 struct PathRecorder : tpg::NullObserver {
   const tpg::CompiledAgent* agent = nullptr;
@@ -129,7 +129,7 @@ template <class RankedBid>
 double team_margin(const tpg::CompiledAgent& agent, const StepProbe::Choice& choice,
                    RankedBid&& ranked) {
   const tpg::ExecTeam& team = agent.teams[choice.team];
-  double chosen = -kInf, other = -kInf;
+  double chosen = -kAttributionInf, other = -kAttributionInf;
   for (std::uint32_t k = 0; k < team.edge_count; ++k) {
     const double r = ranked(k, team.first_edge + k);
     if (k == choice.winner)
@@ -137,7 +137,7 @@ double team_margin(const tpg::CompiledAgent& agent, const StepProbe::Choice& cho
     else
       other = std::max(other, r);
   }
-  const double margin = team.edge_count > 1 ? margin_between(chosen, other) : kInf;
+  const double margin = team.edge_count > 1 ? margin_between(chosen, other) : kAttributionInf;
   return std::clamp(margin, -kMarginClamp, kMarginClamp);
 }
 
@@ -385,7 +385,7 @@ tpg::Decision BeamSweep::decide(double value) {
   while (true) {
     const tpg::ExecTeam& t = agent_.teams[team];
     std::uint32_t best_edge = t.first_edge;
-    double best = -kInf;
+    double best = -kAttributionInf;
     for (std::uint32_t e = t.first_edge; e < t.first_edge + t.edge_count; ++e) {
       const double ranked = tpg::ranked_bid(bid(agent_.edges[e].program));
       if (ranked >= best) {

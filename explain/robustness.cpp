@@ -19,7 +19,7 @@ const char* const kCertifiedRadiusStatement =
 namespace {
 
 using ojson = nlohmann::ordered_json;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kRobustnessInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
@@ -55,9 +55,9 @@ void DecisionCertifier::beam_box(std::size_t step, std::uint16_t beam, double ra
     return;
   }
   // Rounded outward at every operation, so the box holds every reading within radius metres.
-  const double delta = std::nextafter(radius / trace_.config.reading_range(), kInf);
-  lo = std::max(0.0, std::nextafter(o - delta, -kInf));
-  hi = std::min(1.0, std::nextafter(o + delta, kInf));
+  const double delta = std::nextafter(radius / trace_.config.reading_range(), kRobustnessInf);
+  lo = std::max(0.0, std::nextafter(o - delta, -kRobustnessInf));
+  hi = std::min(1.0, std::nextafter(o + delta, kRobustnessInf));
 }
 
 bool DecisionCertifier::provable(std::size_t step, double radius, std::uint32_t* team,
@@ -112,7 +112,7 @@ CertifiedRadius DecisionCertifier::certify(std::size_t step) {
     return c;
   }
   if (test(trace_.config.reading_range())) {
-    c.radius = kInf;  // every reading in [0, range]: any perturbation, once clipped
+    c.radius = kRobustnessInf;  // every reading in [0, range]: any perturbation, once clipped
     return c;
   }
   // Positive doubles are ordered as their bit patterns: bisect those, so the search ends at

@@ -18,7 +18,7 @@ namespace tpgx::explain {
 namespace {
 
 using ojson = nlohmann::ordered_json;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kStatsInf = std::numeric_limits<double>::infinity();
 
 // Counts through tpg::decide's observer hooks; keeps every margin for the distributions.
 class StatsRecorder : public NullRecorder {
@@ -26,7 +26,7 @@ class StatsRecorder : public NullRecorder {
   StatsRecorder(const tpg::CompiledAgent& agent, UsageStats& stats)
       : agent_(agent), stats_(stats) {}
 
-  void before_decision(const env::Episode& /*env*/) { smallest_margin_ = kInf; }
+  void before_decision(const env::Episode& /*env*/) { smallest_margin_ = kStatsInf; }
   void on_team(std::uint32_t team) {
     ++stats_.team_visits[team];
     top_ = TopTwoBids{};
@@ -65,7 +65,7 @@ class StatsRecorder : public NullRecorder {
   const tpg::CompiledAgent& agent_;
   UsageStats& stats_;
   TopTwoBids top_;
-  double smallest_margin_ = kInf;
+  double smallest_margin_ = kStatsInf;
 };
 
 std::size_t histogram_bin(double v) {

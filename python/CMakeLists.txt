@@ -31,3 +31,4 @@ endforeach()
 # What pip needs to install the built package into an environment (no network, no compiler).
 configure_file(packaging/pyproject.toml.in ${TPGX_PYTHON_DIR}/pyproject.toml @ONLY)
 configure_file(packaging/setup.py ${TPGX_PYTHON_DIR}/setup.py COPYONLY)
+tpgx_unity(tpgx_python_core)

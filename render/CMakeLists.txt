@@ -17,3 +17,4 @@ target_include_directories(tpgx_render PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tpgx_render
   PUBLIC tpgx_tpg tpgx_forest tpgx_util
   PRIVATE PkgConfig::GRAPHVIZ PkgConfig::OSMESA PNG::PNG)
+tpgx_unity(tpgx_render)

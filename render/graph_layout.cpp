@@ -20,7 +20,7 @@ int append_to_string(void* chan, const char* text) {
   static_cast<std::string*>(chan)->append(text);
   return 1;
 }
-int flush_nothing(void*) { return 0; }
+int gvc_flush_nothing(void*) { return 0; }
 
 void set_graph(Agraph_t* g, const char* name, const char* value) {
   agsafeset(g, const_cast<char*>(name), const_cast<char*>(value), const_cast<char*>(""));
@@ -60,7 +60,7 @@ std::string graph_to_dot_text(Agraph_t* g) {
   std::string text;
   Agiodisc_t io = *g->clos->disc.io;
   io.putstr = append_to_string;
-  io.flush = flush_nothing;
+  io.flush = gvc_flush_nothing;
   Agiodisc_t* saved = g->clos->disc.io;
   g->clos->disc.io = &io;
   const int status = agwrite(g, &text);

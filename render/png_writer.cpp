@@ -32,7 +32,7 @@ void append_bytes(png_structp png, png_bytep data, png_size_t length) {
   static_cast<std::string*>(png_get_io_ptr(png))
       ->append(reinterpret_cast<const char*>(data), length);
 }
-void flush_nothing(png_structp) {}
+void png_flush_nothing(png_structp) {}
 
 // Writes RGB rows from `rgba`; returns false when libpng failed.
 bool encode_rows(const Image& image, const PngOptions& options, png_bytep row, std::string* out,
@@ -44,7 +44,7 @@ bool encode_rows(const Image& image, const PngOptions& options, png_bytep row, s
     png_destroy_write_struct(&png, &info);
     return false;
   }
-  png_set_write_fn(png, out, append_bytes, flush_nothing);
+  png_set_write_fn(png, out, append_bytes, png_flush_nothing);
   png_set_compression_level(png, options.compression);
   if (options.fast) {
     png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);

@@ -38,6 +38,7 @@ function(tpgx_add_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS})
   tpgx_test_settings(${name})
   tpgx_reuse_precompiled(${name} tpgx_test_pch)
+  tpgx_unity(${name} UNITS 1)  # one unit: the other test programs keep the cores busy
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 

@@ -28,3 +28,4 @@ target_link_libraries(tpgx_webview
 # base64.cpp: the packed arrays of the embedded data (OpenSSL's encoder, as core/util's SHA-256).
 find_package(OpenSSL REQUIRED)
 target_link_libraries(tpgx_webview PRIVATE OpenSSL::Crypto)
+tpgx_unity(tpgx_webview)

@@ -2,3 +2,4 @@
 add_library(tpgx_corridor STATIC config.cpp env.cpp)
 target_include_directories(tpgx_corridor PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tpgx_corridor PUBLIC tpgx_util)
+tpgx_unity(tpgx_corridor)

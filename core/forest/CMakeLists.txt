@@ -9,3 +9,4 @@ add_library(tpgx_forest STATIC
   random_rollout.cpp)
 target_include_directories(tpgx_forest PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tpgx_forest PUBLIC tpgx_util)
+tpgx_unity(tpgx_forest)

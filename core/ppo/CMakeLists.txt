@@ -32,3 +32,10 @@ set(TPGX_PPO_ARCH "" CACHE STRING "-march= for every PPO source (empty: the port
 if(TPGX_PPO_ARCH)
   target_compile_options(tpgx_ppo PRIVATE "-march=${TPGX_PPO_ARCH}")
 endif()
+# The kernels (dense_kernels_<isa>.cpp) each include dense_kernels_impl.hpp with their own
+# TPGX_PPO_ROW_VECTORS, -m flags and pragma: each stays a translation unit of its own. So does
+# trainer.cpp: its PpoTrainer::Impl holds types of the file's anonymous namespace, which GCC
+# reports (-Wsubobject-linkage) once the file is included by a unity source.
+set_source_files_properties(dense_kernels_generic.cpp dense_kernels_avx2.cpp trainer.cpp PROPERTIES
+  SKIP_UNITY_BUILD_INCLUSION ON)
+tpgx_unity(tpgx_ppo)

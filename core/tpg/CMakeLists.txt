@@ -23,3 +23,4 @@ target_sources(tpgx_tpg PRIVATE
   evolution/selection_rules.cpp
   evolution/trainer_checkpoint.cpp)
 target_link_libraries(tpgx_tpg PUBLIC Threads::Threads)
+tpgx_unity(tpgx_tpg)

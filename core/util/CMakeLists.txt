@@ -25,3 +25,6 @@ target_include_directories(tpgx_util PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(OpenSSL REQUIRED)
 target_link_libraries(tpgx_util PUBLIC nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)
 target_link_libraries(tpgx_util PUBLIC Threads::Threads)
+# The commit file changes with every commit: alone, it is all that a commit recompiles.
+set_source_files_properties(${TPGX_BUILD_INFO} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+tpgx_unity(tpgx_util)

@@ -5,12 +5,14 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "core/forest/config.hpp"
 #include "core/forest/env.hpp"
+#include "core/tpg/agent_file.hpp"
 #include "core/tpg/compiled_agent.hpp"
 #include "core/tpg/decision.hpp"
 #include "core/tpg/gegelati_dot.hpp"
@@ -34,6 +36,20 @@ inline tpg::Agent random_agent(std::uint64_t seed) {
   o.teams = 3 + static_cast<int>(seed % 6);
   o.max_lines = 4 + static_cast<int>(seed % 9);
   return make_random_agent(seed, o);
+}
+
+// The agents and environments bundled in examples/ (agents/NAME, envs/NAME).
+inline tpg::Agent bundled(const char* name) {
+  return tpg::load_agent(std::filesystem::path(TPGX_SOURCE_DIR) / "examples" / "agents" / name);
+}
+inline forest::ForestConfig bundled_env(const char* name) {
+  return forest::load_forest_config(std::filesystem::path(TPGX_SOURCE_DIR) / "examples" / "envs" /
+                                    name);
+}
+
+// Equal to the bit: NaN equals NaN, -0 differs from +0.
+inline bool same_bits(double a, double b) {
+  return std::isnan(a) ? std::isnan(b) : a == b && std::signbit(a) == std::signbit(b);
 }
 
 inline tpg::Agent fixture_agent(const char* name) {

@@ -19,6 +19,7 @@ namespace {
 
 using explain_test::fixture_agent;
 using explain_test::random_agent;
+using explain_test::same_bits;
 using explain_test::study_forest;
 
 struct PathObserver : tpg::NullObserver {
@@ -27,10 +28,6 @@ struct PathObserver : tpg::NullObserver {
   void on_edge(std::uint32_t, std::uint32_t, double raw) { bids.push_back(raw); }
   void on_winner(std::uint32_t team, std::uint32_t edge) { winners.emplace_back(team, edge); }
 };
-
-bool same_bits(double a, double b) {
-  return std::isnan(a) ? std::isnan(b) : a == b && std::signbit(a) == std::signbit(b);
-}
 
 // Property: beams outside the union of the executed programs' read sets never change the path,
 // any bid on it, or the action, whatever values (even NaN and infinities) they take.

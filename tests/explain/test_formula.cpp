@@ -18,9 +18,7 @@
 namespace tpgx::explain {
 namespace {
 
-bool same_bits(double a, double b) {
-  return std::isnan(a) ? std::isnan(b) : a == b && std::signbit(a) == std::signbit(b);
-}
+using explain_test::same_bits;
 
 // Reads "s1 = E; ...; bid = E" and evaluates it on an observation, left to right with the
 // engine's instructions: an independent reading of the printed text.

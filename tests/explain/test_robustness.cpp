@@ -18,6 +18,8 @@
 namespace tpgx::explain {
 namespace {
 
+using explain_test::bundled;
+using explain_test::bundled_env;
 using explain_test::random_agent;
 using explain_test::study_forest;
 
@@ -27,15 +29,6 @@ struct WinnerObserver : tpg::NullObserver {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> winners;
   void on_winner(std::uint32_t team, std::uint32_t edge) { winners.emplace_back(team, edge); }
 };
-
-tpg::Agent bundled(const char* name) {
-  return tpg::load_agent(std::filesystem::path(TPGX_SOURCE_DIR) / "examples" / "agents" / name);
-}
-
-forest::ForestConfig bundled_env(const char* name) {
-  return forest::load_forest_config(std::filesystem::path(TPGX_SOURCE_DIR) / "examples" / "envs" /
-                                    name);
-}
 
 // Samples observations in the certified box of every examined step (uniform points, the box's
 // corners and faces, with the unread beams anywhere in [0, 1]) and requires the recorded path

@@ -15,6 +15,8 @@
 namespace tpgx::explain {
 namespace {
 
+using explain_test::bundled;
+using explain_test::bundled_env;
 using explain_test::random_agent;
 using explain_test::study_forest;
 
@@ -31,14 +33,6 @@ AlternativeOutcome replay_from_start(const tpg::Agent& agent, const EpisodeTrace
   while (!env.done())
     env.step(tpg::decide(compiled, state, t.root_vertex, env.observation()).action_id);
   return {env.outcome(), static_cast<std::uint32_t>(env.steps()), env.y(), env.tpg_score()};
-}
-
-tpg::Agent bundled(const char* name) {
-  return tpg::load_agent(std::filesystem::path(TPGX_SOURCE_DIR) / "examples" / "agents" / name);
-}
-forest::ForestConfig bundled_env(const char* name) {
-  return forest::load_forest_config(std::filesystem::path(TPGX_SOURCE_DIR) / "examples" / "envs" /
-                                    name);
 }
 
 void expect_same(const WhatifResult& a, const WhatifResult& b, const std::string& what) {

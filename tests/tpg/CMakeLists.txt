@@ -24,6 +24,7 @@ target_include_directories(tpgx_extra_opcode_engine PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_options(tpgx_extra_opcode_engine PRIVATE
   -include ${CMAKE_CURRENT_SOURCE_DIR}/extra_opcode/extra_opcode.hpp)
 target_link_libraries(tpgx_extra_opcode_engine PRIVATE tpgx_util nlohmann_json::nlohmann_json)
+tpgx_unity(tpgx_extra_opcode_engine)
 
 tpgx_add_test(test_instruction_set
   SOURCES test_instruction_set.cpp extra_opcode/fingerprints.cpp

@@ -26,7 +26,7 @@ Agent sample_agent() {
   return a;
 }
 
-std::string error_of(const nlohmann::json& doc) {
+std::string agent_error_of(const nlohmann::json& doc) {
   try {
     agent_from_json(doc, "agent.json");
   } catch (const ConfigError& e) {
@@ -65,12 +65,12 @@ TEST(AgentFile, BundledAgentsRewriteByteForByte) {
 
 TEST(AgentFile, DamageIsReportedNotCrashed) {
   const nlohmann::json good = agent_to_json(sample_agent());
-  EXPECT_EQ(error_of(good), "");
+  EXPECT_EQ(agent_error_of(good), "");
   auto with = [&](auto change) {
     nlohmann::json d = good;
     change(d);
     d.erase("content_hash");
-    return error_of(d);
+    return agent_error_of(d);
   };
   EXPECT_NE(with([](auto& d) { d["version"] = 7; }).find("unsupported version 7"),
             std::string::npos);
@@ -106,8 +106,8 @@ TEST(AgentFile, DamageIsReportedNotCrashed) {
   // A tampered file with its hash kept.
   nlohmann::json tampered = good;
   tampered["programs"][0]["constants"][0] = 12345.0;
-  EXPECT_NE(error_of(tampered).find("content_hash"), std::string::npos);
-  EXPECT_NE(error_of(nlohmann::json::array()).find("not an agent file"), std::string::npos);
+  EXPECT_NE(agent_error_of(tampered).find("content_hash"), std::string::npos);
+  EXPECT_NE(agent_error_of(nlohmann::json::array()).find("not an agent file"), std::string::npos);
 }
 
 TEST(AgentFile, ExtractPolicyKeepsOnlyWhatTheRootReaches) {

@@ -7,7 +7,7 @@
 namespace tpgx::tpg {
 namespace {
 
-std::string error_of(const std::string& text) {
+std::string params_error_of(const std::string& text) {
   try {
     train_params_from_json(parse_json_text(text, "params.json"), "params.json");
   } catch (const ConfigError& e) {
@@ -42,16 +42,17 @@ TEST(Params, DefaultsAreGegelatis) {
 }
 
 TEST(Params, ErrorsNameTheKey) {
-  EXPECT_NE(error_of(R"({"nbRoot": 3})").find("'nbRoot': unknown key"), std::string::npos);
-  EXPECT_NE(error_of(R"({"mutation": {"tpg": {"pEdgeAdition": 0.5}}})")
+  EXPECT_NE(params_error_of(R"({"nbRoot": 3})").find("'nbRoot': unknown key"), std::string::npos);
+  EXPECT_NE(params_error_of(R"({"mutation": {"tpg": {"pEdgeAdition": 0.5}}})")
                 .find("'mutation.tpg.pEdgeAdition'"),
             std::string::npos);
-  EXPECT_NE(error_of(R"({"nbRegisters": "16"})").find("'nbRegisters': expected an integer"),
+  EXPECT_NE(params_error_of(R"({"nbRegisters": "16"})").find("'nbRegisters': expected an integer"),
             std::string::npos);
-  EXPECT_NE(error_of(R"({"mutation": {"prog": {"pAdd": 1.5}}})").find("'mutation.prog.pAdd'"),
-            std::string::npos);
-  EXPECT_NE(error_of(R"({"archiveSize": 10,})").find("not valid JSON"), std::string::npos);
-  EXPECT_EQ(error_of("// comment\n{\"nbRegisters\": 4 /* inline */}"), "");
+  EXPECT_NE(
+      params_error_of(R"({"mutation": {"prog": {"pAdd": 1.5}}})").find("'mutation.prog.pAdd'"),
+      std::string::npos);
+  EXPECT_NE(params_error_of(R"({"archiveSize": 10,})").find("not valid JSON"), std::string::npos);
+  EXPECT_EQ(params_error_of("// comment\n{\"nbRegisters\": 4 /* inline */}"), "");
 }
 
 TEST(Params, JsonRoundTrip) {
@@ -82,7 +83,7 @@ TEST(Params, ValidationKeysOnlyWithDoValidation) {
   rest.erase("nbValidatedRootsPerGeneration");
   rest["doValidation"] = false;
   EXPECT_EQ(rest, study_json);
-  EXPECT_NE(error_of(R"({"nbValidationEpisodes": 0})").find("'nbValidationEpisodes'"),
+  EXPECT_NE(params_error_of(R"({"nbValidationEpisodes": 0})").find("'nbValidationEpisodes'"),
             std::string::npos);
   // The bundled dynamic agent's setting: the same with twice the population.
   TrainParams doubled = load_train_params(std::string(TPGX_SOURCE_DIR) +
@@ -109,13 +110,13 @@ TEST(Params, EvolutionModeKey) {
   EXPECT_EQ(written, train_params_to_json(study));
   EXPECT_EQ(train_params_from_json(nlohmann::json{{"evolution", "tpg-explain"}}, "x").evolution,
             EvolutionMode::kTpgExplain);
-  EXPECT_NE(error_of(R"({"evolution": "gegelati"})").find("'evolution'"), std::string::npos);
+  EXPECT_NE(params_error_of(R"({"evolution": "gegelati"})").find("'evolution'"), std::string::npos);
   // GEGELATI's constants are int32: the bounds must be integers in that mode.
-  EXPECT_NE(
-      error_of(R"({"evolution": "gegelati-1.4", "mutation": {"prog": {"minConstValue": -1.5}}})")
-          .find("'mutation.prog.minConstValue'"),
-      std::string::npos);
-  EXPECT_EQ(error_of(R"({"mutation": {"prog": {"minConstValue": -1.5}}})"), "");
+  EXPECT_NE(params_error_of(
+                R"({"evolution": "gegelati-1.4", "mutation": {"prog": {"minConstValue": -1.5}}})")
+                .find("'mutation.prog.minConstValue'"),
+            std::string::npos);
+  EXPECT_EQ(params_error_of(R"({"mutation": {"prog": {"minConstValue": -1.5}}})"), "");
 }
 
 }  // namespace

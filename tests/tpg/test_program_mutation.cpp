@@ -17,7 +17,7 @@ namespace {
 using testing::expect_distinguishable;
 using testing::expect_frequencies;
 
-constexpr int kDraws = 100000;
+constexpr int kProgramDraws = 100000;
 constexpr std::uint8_t kAdd = 1;  // binary instruction of the study's set
 constexpr std::uint8_t kExp = 5;  // unary instruction
 
@@ -31,7 +31,7 @@ struct SourceCounts {
 template <class Draw>
 SourceCounts count_sources(const std::vector<int>& arity, Draw draw) {
   SourceCounts c;
-  for (int i = 0; i < kDraws; ++i) {
+  for (int i = 0; i < kProgramDraws; ++i) {
     const Line line = draw();
     for (int k = 0; k < kMaxOperands; ++k)
       (k < arity[line.instruction] ? c.read : c.unread)[line.operands[k].source]++;
@@ -46,7 +46,7 @@ TEST(ProgramOperators, RandomLineSourcesDefault) {
   const std::vector<double> mine{1 / 3.0, 1 / 3.0, 1 / 3.0}, gegelati{0.5, 0.0, 0.5};
   expect_frequencies(c.read, mine, "read slots");
   expect_frequencies(c.unread, mine, "unread slots");
-  expect_distinguishable(mine, gegelati, kDraws, "read slots");
+  expect_distinguishable(mine, gegelati, kProgramDraws, "read slots");
 }
 
 // GEGELATI draws a read operand's source among those that can feed a double (registers, the
@@ -59,13 +59,13 @@ TEST(ProgramOperators, RandomLineSourcesGegelati) {
   const std::vector<double> mine{0.5, 0.0, 0.5}, fallback{1 / 3.0, 1 / 3.0, 1 / 3.0};
   expect_frequencies(c.read, mine, "read slots");
   expect_frequencies(c.unread, fallback, "unread slots");
-  expect_distinguishable(mine, fallback, kDraws, "read slots");
+  expect_distinguishable(mine, fallback, kProgramDraws, "read slots");
 }
 
 // Default: a register operand's location is uniform over the 16 registers. GEGELATI: uniform
 // over the largest address space (72), taken modulo 16: registers 0..7 get 5/72, 8..15 4/72.
 TEST(ProgramOperators, RegisterLocationsInBothRuleSets) {
-  const int lines = 3 * kDraws;
+  const int lines = 3 * kProgramDraws;
   const GegelatiLineSpace space = gegelati_line_space(testing::study_shape());
   std::vector<double> uniform(16, 1 / 16.0), biased(16);
   for (int r = 0; r < 16; ++r) biased[static_cast<std::size_t>(r)] = (r < 8 ? 5 : 4) / 72.0;
@@ -140,13 +140,13 @@ TEST(ProgramOperators, AlterLineDefault) {
   only_alter.pDelete = only_alter.pAdd = only_alter.pSwap = only_alter.pConstantMutation = 0;
   only_alter.pMutate = 1;
   std::vector<long> counts(7, 0);
-  for (int i = 0; i < kDraws; ++i) {
+  for (int i = 0; i < kProgramDraws; ++i) {
     Program prog{{sample_line()}, {1, 2, 3, 4, 5}};
     mutate_program(prog, kShape, only_alter, rng);
     ++counts[classify(sample_line(), prog.lines[0])];
   }
   expect_frequencies(counts, default_alteration(), "default");
-  expect_distinguishable(default_alteration(), gegelati_alteration(), kDraws, "default");
+  expect_distinguishable(default_alteration(), gegelati_alteration(), kProgramDraws, "default");
 }
 
 TEST(ProgramOperators, AlterLineGegelati) {
@@ -154,7 +154,7 @@ TEST(ProgramOperators, AlterLineGegelati) {
   const GegelatiLineSpace space = gegelati_line_space(testing::study_shape());
   ASSERT_EQ(space.total_bits(), 26);
   std::vector<long> counts(7, 0), new_instruction(11, 0);
-  for (int i = 0; i < kDraws; ++i) {
+  for (int i = 0; i < kProgramDraws; ++i) {
     Line line = sample_line();
     gegelati_alter_line(line, space, rng);
     const Change change = classify(sample_line(), line);
@@ -169,7 +169,7 @@ TEST(ProgramOperators, AlterLineGegelati) {
     }
   }
   expect_frequencies(counts, gegelati_alteration(), "gegelati");
-  expect_distinguishable(gegelati_alteration(), default_alteration(), kDraws, "gegelati");
+  expect_distinguishable(gegelati_alteration(), default_alteration(), kProgramDraws, "gegelati");
   std::vector<double> others(11, 0.1);
   others[kAdd] = 0;  // never the current instruction
   expect_frequencies(new_instruction, others, "new instruction");
@@ -182,7 +182,7 @@ TEST(ProgramOperators, GegelatiNewInstructionRedrawsUnreadableSources) {
   const GegelatiLineSpace space = gegelati_line_space(testing::study_shape());
   std::vector<long> sources(3, 0);
   int binary = 0;
-  for (int i = 0; i < kDraws && binary < 20000; ++i) {
+  for (int i = 0; i < kProgramDraws && binary < 20000; ++i) {
     Line line;
     line.instruction = kExp;
     line.operands[0] = {kRegisters, 1};
@@ -226,7 +226,7 @@ TEST(ProgramOperators, ConstantsInBothRuleSets) {
   const ProgramMutationParams p = testing::params_in(EvolutionMode::kGegelati14).prog;
   Rng rng(8);
   std::vector<long> counts(71, 0);
-  for (int i = 0; i < kDraws; ++i) {
+  for (int i = 0; i < kProgramDraws; ++i) {
     const double c = gegelati_random_constant(p, rng);
     ASSERT_EQ(c, std::trunc(c));
     ASSERT_GE(c, -20);
@@ -268,7 +268,7 @@ TEST(ProgramOperators, SwapInBothRuleSets) {
   for (const bool gegelati : {false, true}) {
     Rng rng(9);
     std::vector<long> swapped(2, 0);
-    for (int i = 0; i < kDraws; ++i) {
+    for (int i = 0; i < kProgramDraws; ++i) {
       Program prog{{a, b}, {1, 2, 3, 4, 5}};
       if (gegelati)
         EXPECT_TRUE(gegelati_mutate_program_once(prog, space, p, rng));
@@ -282,7 +282,7 @@ TEST(ProgramOperators, SwapInBothRuleSets) {
     const std::vector<double> other =
         gegelati ? std::vector<double>{0.5, 0.5} : std::vector<double>{0, 1};
     expect_frequencies(swapped, mine, gegelati ? "gegelati" : "default");
-    expect_distinguishable(mine, other, kDraws, gegelati ? "gegelati" : "default");
+    expect_distinguishable(mine, other, kProgramDraws, gegelati ? "gegelati" : "default");
   }
   // A fired swap of a one-line program changes nothing but counts as a mutation in GEGELATI.
   ProgramMutationParams only_swap = p;
@@ -304,7 +304,7 @@ TEST(ProgramOperators, ProgramSizesInBothRuleSets) {
     p.maxProgramSize = 8;
     Rng rng(11);
     std::vector<long> sizes(8, 0);
-    for (int i = 0; i < kDraws; ++i) {
+    for (int i = 0; i < kProgramDraws; ++i) {
       const Program prog =
           gegelati ? gegelati_random_program(space, p, rng) : random_program(kShape, p, rng);
       ASSERT_GE(prog.lines.size(), 1u);
@@ -318,7 +318,7 @@ TEST(ProgramOperators, ProgramSizesInBothRuleSets) {
     resize.pDelete = resize.pAdd = 0.5;
     std::vector<long> change(3, 0);
     Program base{std::vector<Line>(4, sample_line()), {1, 2, 3, 4, 5}};
-    for (int i = 0; i < kDraws; ++i) {
+    for (int i = 0; i < kProgramDraws; ++i) {
       Program prog = base;
       if (gegelati)
         while (!gegelati_mutate_program_once(prog, space, resize, rng)) {}

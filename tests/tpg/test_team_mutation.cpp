@@ -18,7 +18,7 @@ using testing::capped_run_lengths;
 using testing::expect_distinguishable;
 using testing::expect_frequencies;
 
-constexpr int kDraws = 100000;
+constexpr int kTeamDraws = 100000;
 const EvolutionMode kModes[] = {EvolutionMode::kTpgExplain, EvolutionMode::kGegelati14};
 
 bool is_gegelati(EvolutionMode mode) { return mode == EvolutionMode::kGegelati14; }
@@ -78,7 +78,7 @@ TrainParams team_params(EvolutionMode mode) {
   return p;
 }
 
-// How many edges a mutated copy of team 0 lost (sign -1) or gained (+1), over kDraws copies,
+// How many edges a mutated copy of team 0 lost (sign -1) or gained (+1), over kTeamDraws copies,
 // against the exact run-length probabilities of 1..cap changes under both rules: GEGELATI's
 // running product (p, p^2, p^3 ...) and a constant p.
 void check_edge_count_changes(const Population& base, TrainParams p, int cap, int sign,
@@ -86,7 +86,7 @@ void check_edge_count_changes(const Population& base, TrainParams p, int cap, in
   const std::size_t start = base.graph.teams[0].edges.size();
   Rng rng(seed);
   std::vector<long> changes(static_cast<std::size_t>(cap), 0);
-  for (int i = 0; i < kDraws; ++i) {
+  for (int i = 0; i < kTeamDraws; ++i) {
     Population pop = base;
     const std::uint32_t child = mutated_copy(pop, 0, p, rng);
     const std::size_t size = pop.graph.teams[child].edges.size();
@@ -102,7 +102,7 @@ void check_edge_count_changes(const Population& base, TrainParams p, int cap, in
   mine.erase(mine.begin());
   other.erase(other.begin());
   expect_frequencies(changes, mine, testing::mode_name(p.evolution));
-  expect_distinguishable(mine, other, kDraws, testing::mode_name(p.evolution));
+  expect_distinguishable(mine, other, kTeamDraws, testing::mode_name(p.evolution));
 }
 
 // Deletions per child: the first is certain above 2 edges; GEGELATI continues with p, p^2, p^3
@@ -141,7 +141,7 @@ TEST(TeamOperators, AddedEdgeOrigin) {
     const Population base = make_population(6, {2, 1, 3});
     Rng rng(23);
     std::vector<long> origin(6, 0);
-    for (int i = 0; i < kDraws; ++i) {
+    for (int i = 0; i < kTeamDraws; ++i) {
       Population pop = base;
       const std::uint32_t child = mutated_copy(pop, 0, p, rng);
       ASSERT_EQ(pop.graph.teams[child].edges.size(), 3u);
@@ -150,7 +150,7 @@ TEST(TeamOperators, AddedEdgeOrigin) {
     const auto& mine = is_gegelati(mode) ? uniform_edges : team_then_edge;
     const auto& other = is_gegelati(mode) ? team_then_edge : uniform_edges;
     expect_frequencies(origin, mine, testing::mode_name(mode));
-    expect_distinguishable(mine, other, kDraws, testing::mode_name(mode));
+    expect_distinguishable(mine, other, kTeamDraws, testing::mode_name(mode));
   }
 }
 
@@ -195,7 +195,7 @@ TEST(TeamOperators, ProgramMutationsPerChild) {
     const Population base = make_population(4, {2, 2});
     Rng rng(25);
     std::vector<long> mutated(2, 0);
-    for (int i = 0; i < kDraws / 2; ++i) {
+    for (int i = 0; i < kTeamDraws / 2; ++i) {
       Population pop = base;
       const std::size_t programs_before = pop.graph.programs.size();
       const std::uint32_t child = mutated_copy(pop, 0, p, rng);
@@ -222,7 +222,7 @@ TEST(TeamOperators, DestinationChanges) {
     const Population base = make_population(4, {2, 2, 2});
     Rng rng(26);
     std::vector<long> where(7, 0);  // actions 0..3, teams 0..2
-    for (int i = 0; i < kDraws / 2; ++i) {
+    for (int i = 0; i < kTeamDraws / 2; ++i) {
       Population pop = base;
       const std::uint32_t child = mutated_copy(pop, 0, p, rng);
       for (const Edge& e : pop.graph.teams[child].edges) {

@@ -109,7 +109,7 @@ TEST(RunStatistics, SummaryHoldsEveryAggregate) {
   EXPECT_GE(s.median_interval.high, s.median);
 }
 
-std::string error_of(const std::string& text) {
+std::string statistics_error_of(const std::string& text) {
   try {
     parse_run_table(text, "runs.csv");
   } catch (const ConfigError& e) {
@@ -134,27 +134,32 @@ TEST(RunTable, ParsesGroupsSeedsAndFigures) {
 }
 
 TEST(RunTable, ARunListedTwiceIsRefused) {
-  EXPECT_EQ(error_of("# tpg-explain-runs 1\nsetting,mode,seed,acc\ns,m,1,3\ns,n,1,3\ns,m,1,4\n"),
+  EXPECT_EQ(statistics_error_of(
+                "# tpg-explain-runs 1\nsetting,mode,seed,acc\ns,m,1,3\ns,n,1,3\ns,m,1,4\n"),
             "runs.csv: line 5, column 'seed': the run with seed 1 of s,m is already on line 3");
-  EXPECT_EQ(error_of("# tpg-explain-runs 1\nseed,acc\n7,3\n7,3\n"),
+  EXPECT_EQ(statistics_error_of("# tpg-explain-runs 1\nseed,acc\n7,3\n7,3\n"),
             "runs.csv: line 4, column 'seed': the run with seed 7 is already on line 3");
 }
 
 TEST(RunTable, ErrorsNameTheLineAndTheColumn) {
-  EXPECT_NE(error_of("seed,acc\n1,2\n").find("line 1: expected the version line"),
+  EXPECT_NE(statistics_error_of("seed,acc\n1,2\n").find("line 1: expected the version line"),
             std::string::npos);
-  EXPECT_NE(error_of("").find("runs.csv: empty"), std::string::npos);
-  EXPECT_NE(error_of("# tpg-explain-runs 1\nsetting,acc\n").find("no column named 'seed'"),
+  EXPECT_NE(statistics_error_of("").find("runs.csv: empty"), std::string::npos);
+  EXPECT_NE(
+      statistics_error_of("# tpg-explain-runs 1\nsetting,acc\n").find("no column named 'seed'"),
+      std::string::npos);
+  EXPECT_NE(
+      statistics_error_of("# tpg-explain-runs 1\nseed,acc\n1,nan\n").find("line 3, column 'acc'"),
+      std::string::npos);
+  EXPECT_NE(statistics_error_of("# tpg-explain-runs 1\nseed,acc\n-1,2\n").find("column 'seed'"),
             std::string::npos);
-  EXPECT_NE(error_of("# tpg-explain-runs 1\nseed,acc\n1,nan\n").find("line 3, column 'acc'"),
+  EXPECT_NE(
+      statistics_error_of("# tpg-explain-runs 1\nseed,acc\n1,2,3\n").find("3 cells, expected 2"),
+      std::string::npos);
+  EXPECT_NE(statistics_error_of("# tpg-explain-runs 1\nseed,acc,acc\n").find("'acc': named twice"),
             std::string::npos);
-  EXPECT_NE(error_of("# tpg-explain-runs 1\nseed,acc\n-1,2\n").find("column 'seed'"),
+  EXPECT_NE(statistics_error_of("# tpg-explain-runs 1\n").find("no header line"),
             std::string::npos);
-  EXPECT_NE(error_of("# tpg-explain-runs 1\nseed,acc\n1,2,3\n").find("3 cells, expected 2"),
-            std::string::npos);
-  EXPECT_NE(error_of("# tpg-explain-runs 1\nseed,acc,acc\n").find("'acc': named twice"),
-            std::string::npos);
-  EXPECT_NE(error_of("# tpg-explain-runs 1\n").find("no header line"), std::string::npos);
 }
 
 }  // namespace
