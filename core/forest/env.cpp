@@ -56,7 +56,6 @@ void ForestEnv::keep_as_previous_scan() {
 }
 
 void ForestEnv::scan() {
-  if (config_.previous_scan) keep_as_previous_scan();
   lidar_.scan(trees_, uav_.x, uav_.y, distances_.data());
   const int n = lidar_.beams();
   for (int i = 0; i < n; ++i) observation_[i] = distances_[i] / config_.lidar_range;
@@ -74,6 +73,7 @@ Outcome ForestEnv::step(int action) {
     advance_tree(trees_[i], config_.sim_step, config_.x_lim);
   }
   ++steps_;
+  if (config_.previous_scan) keep_as_previous_scan();  // the last scan, before the new one
   scan();
 
   if (outside_area(config_, uav_.x, uav_.y) || body_hits_tree(config_, trees_, uav_.x, uav_.y)) {

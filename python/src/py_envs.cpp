@@ -241,6 +241,8 @@ void bind_envs(py::module_& m) {
       .def("trees", &PyForestEnv::trees)
       .def_property_readonly("config",
                              [](const PyForestEnv& e) { return config_to_python(e.config()); })
+      .def_property_readonly("observation_size",
+                             [](const PyForestEnv& e) { return e.config().observation_size(); })
       .def_property_readonly("action_labels", &PyForestEnv::action_labels)
       .def_property_readonly("episode_actions", &PyForestEnv::episode_actions);
 
@@ -256,6 +258,9 @@ void bind_envs(py::module_& m) {
       .def_property_readonly("threads", &PyVectorForestEnv::threads)
       .def_property_readonly(
           "config", [](const PyVectorForestEnv& e) { return config_to_python(e.config()); })
+      .def_property_readonly(
+          "observation_size",
+          [](const PyVectorForestEnv& e) { return e.config().observation_size(); })
       .def_property_readonly("action_labels", &PyVectorForestEnv::action_labels);
 }
 

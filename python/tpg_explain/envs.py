@@ -11,11 +11,6 @@ from . import _core
 from . import spaces
 
 
-def _observation_size(config):
-    """Values per observation: the LiDAR beams, twice with "previous_scan" (the scan before)."""
-    return config["n_lidar_beams"] * (2 if config.get("previous_scan", False) else 1)
-
-
 class ForestEnv(spaces.env_base()):
     """One drone-forest environment.
 
@@ -35,7 +30,7 @@ class ForestEnv(spaces.env_base()):
         self.config = self._core.config
         self.reward = reward
         self.render_mode = render_mode
-        self.observation_space = spaces.box(0.0, 1.0, (_observation_size(self.config),), np.float64)
+        self.observation_space = spaces.box(0.0, 1.0, (self._core.observation_size,), np.float64)
         self.action_space = spaces.discrete(self.config["nb_actions"])
 
     def reset(self, *, seed=None, options=None):
@@ -105,7 +100,7 @@ class VectorForestEnv(spaces.vector_env_base()):
         self.config = self._core.config
         self.reward = reward
         self.num_envs = self._core.num_envs
-        beams, actions = _observation_size(self.config), self.config["nb_actions"]
+        beams, actions = self._core.observation_size, self.config["nb_actions"]
         self.single_observation_space = spaces.box(0.0, 1.0, (beams,), np.float64)
         self.single_action_space = spaces.discrete(actions)
         self.observation_space = spaces.box(0.0, 1.0, (self.num_envs, beams), np.float64)
