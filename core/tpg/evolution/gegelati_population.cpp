@@ -3,14 +3,12 @@
 #include <algorithm>
 
 #include "core/tpg/evolution/gegelati_program_mutation.hpp"
+#include "core/tpg/evolution/random_index.hpp"
 #include "core/util/json_config.hpp"
 
 namespace tpgx::tpg {
 
 namespace {
-std::uint32_t gegelati_pick_index(Rng& rng, std::size_t n) {
-  return static_cast<std::uint32_t>(rng.below(static_cast<std::uint64_t>(n)));
-}
 
 // initRandomTPG into `pop`, whose uids continue from pop.next_uid.
 void build_initial_graph(Population& pop, const TrainParams& params,
@@ -53,11 +51,11 @@ void build_initial_graph(Population& pop, const TrainParams& params,
   // Deterministic pairs first, so every action has an incoming edge.
   for (std::uint32_t i = 0; i < 2 * n; ++i) connect(i / 2, ((i / 2) + (i % 2)) % n, i);
   for (std::uint32_t i = 2 * n; i < nb_programs; ++i)
-    connect(i / 2, gegelati_pick_index(rng, n), i);
+    connect(i / 2, uniform_below<std::uint32_t>(rng, n), i);
   // Additional edges, team by team: the less used of two random programs the team lacks.
   for (std::uint32_t t = 0; t < static_cast<std::uint32_t>(nb_teams); ++t) {
     const std::uint32_t extra =
-        gegelati_pick_index(rng, static_cast<std::size_t>(params.tpg.maxInitOutgoingEdges - 1));
+        uniform_below<std::uint32_t>(rng, static_cast<std::size_t>(params.tpg.maxInitOutgoingEdges - 1));
     for (std::uint32_t k = 0; k < extra; ++k) {
       std::vector<std::uint32_t> available;
       for (std::uint32_t p = 0; p < nb_programs; ++p) {
@@ -69,7 +67,7 @@ void build_initial_graph(Population& pop, const TrainParams& params,
       std::uint32_t drawn[2];
       int nb_drawn = 0;
       for (; nb_drawn < 2 && !available.empty(); ++nb_drawn) {
-        const std::uint32_t at = gegelati_pick_index(rng, available.size());
+        const std::uint32_t at = uniform_below<std::uint32_t>(rng, available.size());
         drawn[nb_drawn] = available[at];
         available.erase(available.begin() + at);
       }
@@ -111,7 +109,7 @@ void gegelati_mutate_team(Population& pop, std::uint32_t child, const GegelatiPo
     auto& edges = pop.graph.teams[child].edges;
     double proba = 1.0;
     while (edges.size() > 2 && rng.chance(proba)) {
-      edges.erase(edges.begin() + gegelati_pick_index(rng, edges.size()));
+      edges.erase(edges.begin() + uniform_below<std::uint32_t>(rng, edges.size()));
       proba *= tp.pEdgeDeletion;
     }
   }
@@ -124,7 +122,7 @@ void gegelati_mutate_team(Population& pop, std::uint32_t child, const GegelatiPo
     double proba = 1.0;
     while (static_cast<int>(pop.graph.teams[child].edges.size()) < tp.maxOutgoingEdges &&
            !pickable.empty() && rng.chance(proba)) {
-      pop.graph.teams[child].edges.push_back(*pickable[gegelati_pick_index(rng, pickable.size())]);
+      pop.graph.teams[child].edges.push_back(*pickable[uniform_below<std::uint32_t>(rng, pickable.size())]);
       proba *= tp.pEdgeAddition;
     }
   }
@@ -141,10 +139,10 @@ void gegelati_mutate_team(Population& pop, std::uint32_t child, const GegelatiPo
       if (rng.chance(tp.pEdgeDestinationChange)) {
         if (rng.chance(tp.pEdgeDestinationIsAction) || pool.teams.empty())
           edge.destination = {VertexRef::kAction,
-                              gegelati_pick_index(rng, pop.graph.actions.size())};
+                              uniform_below<std::uint32_t>(rng, pop.graph.actions.size())};
         else
           edge.destination = {VertexRef::kTeam,
-                              pool.teams[gegelati_pick_index(rng, pool.teams.size())]};
+                              pool.teams[uniform_below<std::uint32_t>(rng, pool.teams.size())]};
       }
     }
   }
@@ -184,7 +182,7 @@ int gegelati_populate(Population& pop, const TrainParams& params, const Archive&
   for (long tries = 0; nb_roots < static_cast<std::size_t>(params.tpg.nbRoots) &&
                        tries < 1000L * params.tpg.nbRoots;
        ++tries) {
-    const std::uint32_t parent = parents[gegelati_pick_index(rng, parents.size())];
+    const std::uint32_t parent = parents[uniform_below<std::uint32_t>(rng, parents.size())];
     Team copy = pop.graph.teams[parent];
     const std::uint32_t child = pop.add_team(std::move(copy));
     gegelati_mutate_team(pop, child, pool, params, new_programs, rng);

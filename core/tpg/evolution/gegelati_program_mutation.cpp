@@ -5,14 +5,12 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/tpg/evolution/random_index.hpp"
 #include "core/tpg/program_analysis.hpp"
 
 namespace tpgx::tpg {
 
 namespace {
-int gegelati_pick_below(Rng& rng, int n) {
-  return static_cast<int>(rng.below(static_cast<std::uint64_t>(n)));
-}
 
 // ceil(log2(n)) for n >= 1, as computeLineSize's ceill(log2l(n)).
 int bits_for(int n) {
@@ -25,7 +23,7 @@ int bits_for(int n) {
 // then step over the current value).
 int pick_other(Rng& rng, int n, int current) {
   if (n < 2) return current;
-  int value = gegelati_pick_below(rng, n - 1);
+  int value = uniform_below<int>(rng, n - 1);
   if (value >= current) ++value;
   return value;
 }
@@ -48,7 +46,7 @@ bool draw_source(const GegelatiLineSpace& s, bool reads_double, int excluded, Rn
   if (excluded >= 0) std::erase(choices, static_cast<std::uint8_t>(excluded));
   if (choices.empty()) return false;
   out =
-      choices[static_cast<std::size_t>(gegelati_pick_below(rng, static_cast<int>(choices.size())))];
+      choices[static_cast<std::size_t>(uniform_below<int>(rng, static_cast<int>(choices.size())))];
   return true;
 }
 
@@ -89,12 +87,12 @@ GegelatiLineSpace gegelati_line_space(const Agent& shape) {
 
 Line gegelati_random_line(const GegelatiLineSpace& s, Rng& rng) {
   Line line;
-  line.destination = static_cast<std::uint8_t>(gegelati_pick_below(rng, s.nb_registers));
-  line.instruction = static_cast<std::uint8_t>(gegelati_pick_below(rng, s.nb_instructions));
+  line.destination = static_cast<std::uint8_t>(uniform_below<int>(rng, s.nb_registers));
+  line.instruction = static_cast<std::uint8_t>(uniform_below<int>(rng, s.nb_instructions));
   for (int k = 0; k < kMaxOperands; ++k) {
     Operand& o = line.operands[k];
     draw_source(s, reads_slot(s, line, k), -1, rng, o.source);
-    o.location = static_cast<std::uint16_t>(gegelati_pick_below(rng, s.largest_address_space));
+    o.location = static_cast<std::uint16_t>(uniform_below<int>(rng, s.largest_address_space));
   }
   return line;
 }
@@ -111,14 +109,14 @@ Program gegelati_random_program(const GegelatiLineSpace& s, const ProgramMutatio
   Program prog;
   for (int i = 0; i < s.nb_constants; ++i)
     prog.constants.push_back(gegelati_random_constant(p, rng));
-  const int n = 1 + gegelati_pick_below(rng, p.maxProgramSize);
+  const int n = 1 + uniform_below<int>(rng, p.maxProgramSize);
   prog.lines.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) prog.lines.push_back(gegelati_random_line(s, rng));
   return prog;
 }
 
 void gegelati_alter_line(Line& line, const GegelatiLineSpace& s, Rng& rng) {
-  const int bit = gegelati_pick_below(rng, s.total_bits());
+  const int bit = uniform_below<int>(rng, s.total_bits());
   if (bit < s.instruction_bits) {
     line.instruction =
         static_cast<std::uint8_t>(pick_other(rng, s.nb_instructions, line.instruction));
@@ -149,32 +147,32 @@ bool gegelati_mutate_program_once(Program& prog, const GegelatiLineSpace& s,
   bool any = false;
   if (lines.size() > 1 && rng.chance(p.pDelete)) {
     any = true;
-    lines.erase(lines.begin() + gegelati_pick_below(rng, static_cast<int>(lines.size())));
+    lines.erase(lines.begin() + uniform_below<int>(rng, static_cast<int>(lines.size())));
   }
   if (static_cast<int>(lines.size()) < p.maxProgramSize && rng.chance(p.pAdd)) {
     any = true;
-    const int at = gegelati_pick_below(rng, static_cast<int>(lines.size()) + 1);
+    const int at = uniform_below<int>(rng, static_cast<int>(lines.size()) + 1);
     lines.insert(lines.begin() + at, gegelati_random_line(s, rng));
   }
   if (rng.chance(p.pMutate)) {
     any = true;
     if (!lines.empty())
       gegelati_alter_line(
-          lines[static_cast<std::size_t>(gegelati_pick_below(rng, static_cast<int>(lines.size())))],
+          lines[static_cast<std::size_t>(uniform_below<int>(rng, static_cast<int>(lines.size())))],
           s, rng);
   }
   if (rng.chance(p.pSwap)) {
     any = true;
     if (lines.size() >= 2) {
       const int n = static_cast<int>(lines.size());
-      const int i = gegelati_pick_below(rng, n);
+      const int i = uniform_below<int>(rng, n);
       const int j = pick_other(rng, n, i);
       std::swap(lines[static_cast<std::size_t>(i)], lines[static_cast<std::size_t>(j)]);
     }
   }
   if (s.nb_constants > 0 && rng.chance(p.pConstantMutation)) {
     any = true;
-    prog.constants[static_cast<std::size_t>(gegelati_pick_below(rng, s.nb_constants))] =
+    prog.constants[static_cast<std::size_t>(uniform_below<int>(rng, s.nb_constants))] =
         gegelati_random_constant(p, rng);
   }
   return any;

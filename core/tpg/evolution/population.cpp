@@ -6,15 +6,13 @@
 
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/evolution/gegelati_population.hpp"
+#include "core/tpg/evolution/random_index.hpp"
 #include "core/util/json_config.hpp"
 #include "core/util/json_reader.hpp"
 
 namespace tpgx::tpg {
 
 namespace {
-std::uint32_t pick_index(Rng& rng, std::size_t n) {
-  return static_cast<std::uint32_t>(rng.below(static_cast<std::uint64_t>(n)));
-}
 // Bounded: a program the archive keeps rejecting is accepted after this many re-mutations.
 constexpr int kMaxUniquenessAttempts = 50;
 }  // namespace
@@ -222,14 +220,14 @@ Population initial_population(const TrainParams& params, const std::vector<std::
     const int max_edges = std::min(params.tpg.maxInitOutgoingEdges, nb_actions);
     const int nb_edges = std::max(
         1,
-        std::min(nb_actions, 2 + static_cast<int>(pick_index(
+        std::min(nb_actions, 2 + static_cast<int>(uniform_below<std::uint32_t>(
                                      rng, static_cast<std::size_t>(std::max(1, max_edges - 1))))));
     std::set<int> used;
     Team team;
     while (static_cast<int>(team.edges.size()) < nb_edges) {
       int action = next_action < nb_actions
                        ? next_action++
-                       : static_cast<int>(pick_index(rng, static_cast<std::size_t>(nb_actions)));
+                       : static_cast<int>(uniform_below<std::uint32_t>(rng, static_cast<std::size_t>(nb_actions)));
       if (used.count(action)) continue;
       used.insert(action);
       const std::uint32_t prog = pop.add_program(random_program(shape, params.prog, rng));
@@ -264,7 +262,7 @@ void mutate_team(Population& pop, std::uint32_t child,
     auto& edges = pop.graph.teams[child].edges;
     bool first = true;
     while (edges.size() > 2 && (first || rng.chance(tp.pEdgeDeletion))) {
-      edges.erase(edges.begin() + pick_index(rng, edges.size()));
+      edges.erase(edges.begin() + uniform_below<std::uint32_t>(rng, edges.size()));
       first = false;
     }
   }
@@ -275,11 +273,11 @@ void mutate_team(Population& pop, std::uint32_t child,
     while (static_cast<int>(pop.graph.teams[child].edges.size()) < tp.maxOutgoingEdges &&
            pop.graph.teams.size() > 1 && (first || rng.chance(tp.pEdgeAddition))) {
       first = false;
-      std::uint32_t other = pick_index(rng, pop.graph.teams.size() - 1);
+      std::uint32_t other = uniform_below<std::uint32_t>(rng, pop.graph.teams.size() - 1);
       if (other >= child) ++other;
       const auto& donor = pop.graph.teams[other].edges;
       if (donor.empty()) continue;
-      const Edge copied = donor[pick_index(rng, donor.size())];
+      const Edge copied = donor[uniform_below<std::uint32_t>(rng, donor.size())];
       pop.graph.teams[child].edges.push_back(copied);
     }
   }
@@ -303,11 +301,11 @@ void mutate_team(Population& pop, std::uint32_t child,
     edge.program = prog;
     if (rng.chance(tp.pEdgeDestinationChange)) {
       if (rng.chance(tp.pEdgeDestinationIsAction) || preexisting.empty()) {
-        edge.destination = {VertexRef::kAction, pick_index(rng, pop.graph.actions.size())};
+        edge.destination = {VertexRef::kAction, uniform_below<std::uint32_t>(rng, pop.graph.actions.size())};
       } else {
         // A team that existed before this generation's copies: the child has no incoming edge,
         // so the graph stays acyclic.
-        edge.destination = {VertexRef::kTeam, preexisting[pick_index(rng, preexisting.size())]};
+        edge.destination = {VertexRef::kTeam, preexisting[uniform_below<std::uint32_t>(rng, preexisting.size())]};
       }
     }
   }
@@ -325,7 +323,7 @@ int populate(Population& pop, const TrainParams& params, const Archive& archive,
   for (int tries = 0;
        nb_roots < static_cast<std::size_t>(params.tpg.nbRoots) && tries < 20 * params.tpg.nbRoots;
        ++tries) {
-    const std::uint32_t parent = parents[pick_index(rng, parents.size())];
+    const std::uint32_t parent = parents[uniform_below<std::uint32_t>(rng, parents.size())];
     Team copy = pop.graph.teams[parent];
     const std::uint32_t child = pop.add_team(std::move(copy));
     mutate_team(pop, child, preexisting, params, archive, rng);
