@@ -22,6 +22,8 @@
 #include "cli/process_context.hpp"
 #include "core/env/env_config.hpp"
 #include "core/forest/config.hpp"
+#include "core/ppo/model.hpp"
+#include "core/ppo/teacher.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/evolution/trainer.hpp"
 #include "core/train/forest_task.hpp"
@@ -48,7 +50,8 @@ extern "C" void on_interrupt(int sig) {
 }
 
 struct TrainOptions {
-  std::string env, params, output, checkpoint_dir, algo = "tpg", ppo_config, curve;
+  std::string env, params, output, checkpoint_dir, algo = "tpg", ppo_config, curve, teacher;
+  double teacher_weight = ppo::TeacherSetup{}.weight;
   std::vector<std::string> init_population;  // one checkpoint, or several to merge
   std::uint64_t seed = 0, steps = 0;
   int generations = -1;
@@ -64,8 +67,15 @@ std::string format_duration(double s) {
 }
 
 int run_train(const TrainOptions& o) {
-  refuse_output_over_input(o.output, {o.env, o.params, o.ppo_config, o.curve});
+  refuse_output_over_input(o.output, {o.env, o.params, o.ppo_config, o.curve, o.teacher});
   for (const std::string& start : o.init_population) refuse_output_over_input(o.output, {start});
+  if (o.algo == "ppo" && !o.teacher.empty())
+    throw tpgx::ConfigError("--teacher: a teacher shapes TPG training only (--algo tpg)");
+  if (o.teacher.empty() && o.teacher_weight != ppo::TeacherSetup{}.weight)
+    throw tpgx::ConfigError("--teacher-weight: needs --teacher MODEL");
+  if (!std::isfinite(o.teacher_weight) || o.teacher_weight <= 0)
+    throw tpgx::ConfigError("--teacher-weight: expected a finite number > 0, found " +
+                            std::to_string(o.teacher_weight));
   if (o.algo == "ppo") {
     if (mpi_session().size() > 1)
       throw AgreedError(
@@ -108,6 +118,14 @@ int run_train(const TrainOptions& o) {
           << env.max_steps() << "\n";
     setup.params = params;
     setup.make_environment = train::environment_factory(env);
+    if (!o.teacher.empty()) {
+      // The teacher shapes the training score only; validation keeps the environment's score.
+      const ppo::TeacherSetup teacher{o.teacher_weight};
+      setup.make_validation_environment = setup.make_environment;
+      setup.make_environment = ppo::teacher_environment_factory(env, ppo::load_model(o.teacher),
+                                                                teacher, "--teacher " + o.teacher);
+      setup.teacher_description = ppo::teacher_description(o.teacher, teacher);
+    }
     setup.run_seed = o.seed;
     setup.threads = worker_threads(o.threads > 0 ? o.threads : params.nbThreads);
     setup.environment_description = env::env_config_to_json(env);
@@ -318,6 +336,14 @@ void register_train_commands(CLI::App& app, Registry& registry) {
           "or seed, same params), every score forgotten; several checkpoints are merged into one "
           "population")
       ->check(CLI::ExistingFile);
+  train
+      ->add_option("--teacher", t->teacher,
+                   "--algo tpg: a PPO model whose policy shapes the training score (distillation "
+                   "on the agent's own episodes; docs/training.md, \"Teacher\")")
+      ->check(CLI::ExistingFile);
+  train->add_option("--teacher-weight", t->teacher_weight,
+                    "points per step of full agreement with the teacher (default 0.25; the goal is "
+                    "worth 100)");
   train->add_flag("--json", t->json, "one JSON object per generation on stdout");
   train->add_option("--curve", t->curve,
                     "learning curve CSV: evaluation accuracy against environment steps, rewritten "

@@ -8,6 +8,7 @@ add_library(tpgx_ppo STATIC
   minibatch.cpp
   mlp.cpp
   model.cpp
+  teacher.cpp
   optimizer.cpp
   trainer.cpp)
 target_include_directories(tpgx_ppo PUBLIC ${CMAKE_SOURCE_DIR})

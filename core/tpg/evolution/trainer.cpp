@@ -123,7 +123,9 @@ void Trainer::validate(GenerationReport& report) {
   const CompiledAgent compiled = compile_agent(population_.graph);
   std::vector<double> scores(candidates.size() * episodes);
   pool_->parallel_for(scores.size(), [&](int) {
-    return [&, env = setup_.make_environment(),
+    return [&,
+            env = setup_.make_validation_environment ? setup_.make_validation_environment()
+                                                     : setup_.make_environment(),
             state = DecisionState(compiled)](std::size_t j) mutable {
       if (!runs_here(setup_.distribution.get(), j)) return;
       const VertexRef root{VertexRef::kTeam, candidates[j / episodes]};
@@ -291,6 +293,7 @@ nlohmann::json Trainer::run_identity() const {
                         {"params", train_params_to_json(setup_.params)},
                         {"environment", setup_.environment_description},
                         {"generation", generation_}};
+  if (!setup_.teacher_description.is_null()) run["teacher"] = setup_.teacher_description;
   if (!initial_population_.is_null()) run["initial_population"] = initial_population_;
   return run;
 }
@@ -310,6 +313,7 @@ nlohmann::json run_provenance(const nlohmann::json& run, const TeamRecord& root)
                       {"generations_run", run.at("generation")},
                       {"score", root.score()},
                       {"evaluations", root.evaluations}};
+  if (run.contains("teacher")) p["teacher"] = run["teacher"];
   if (run.contains("initial_population")) p["initial_population"] = run["initial_population"];
   return p;
 }

@@ -42,9 +42,15 @@ struct GenerationReport {
 struct TrainerSetup {
   TrainParams params;
   EnvironmentFactory make_environment;
+  // doValidation's episodes; null: make_environment. A run whose training score is shaped (a
+  // teacher, core/ppo/teacher.hpp) validates on the environment's own score.
+  EnvironmentFactory make_validation_environment;
   std::uint64_t run_seed = 0;
   int threads = 1;
   nlohmann::json environment_description;  // recorded in checkpoints and the agent's provenance
+  // What shapes the training score beyond the environment (a teacher); null: nothing. When set,
+  // recorded beside the environment as "teacher", and a checkpoint must match it.
+  nlohmann::json teacher_description;
   // Several processes (core/dist); null: this process runs every job. Never changes the run.
   std::shared_ptr<JobDistribution> distribution;
 };

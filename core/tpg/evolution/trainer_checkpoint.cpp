@@ -112,6 +112,11 @@ void Trainer::load_checkpoint(const std::filesystem::path& path) {
   check_same_params(in, setup_.params);
   if (in["environment"].json() != setup_.environment_description)
     in["environment"].fail("the checkpoint was written for another environment");
+  const nlohmann::json teacher = in.has("teacher") ? j["teacher"] : nlohmann::json();
+  if (teacher != setup_.teacher_description)
+    throw ConfigError(origin + ": field 'teacher': the checkpoint was written " +
+                      (teacher.is_null() ? std::string("without a teacher")
+                                         : "with another teacher (" + teacher.dump() + ")"));
   population_ = Population::from_json(in["population"]);
   archive_ = Archive::from_json(in["archive"], static_cast<std::size_t>(setup_.params.archiveSize),
                                 population_.graph.observation_size);

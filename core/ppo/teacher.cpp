@@ -1,0 +1,102 @@
+#include "core/ppo/teacher.hpp"
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/env/episode.hpp"
+#include "core/util/atomic_file.hpp"
+#include "core/util/json_config.hpp"
+#include "core/util/sha256.hpp"
+
+namespace tpgx::ppo {
+namespace {
+
+// One worker's episode, with its own copy of the teacher's policy network (forward passes write
+// the network's workspace). E is a final episode type, so the simulator calls are direct.
+template <class E>
+class TeacherLearningEnvironment final : public tpg::LearningEnvironment {
+ public:
+  template <class Config>
+  TeacherLearningEnvironment(const Config& config, const Mlp<float>& policy, double scale,
+                             double weight)
+      : episode_(config),
+        policy_(policy),
+        input_(static_cast<std::size_t>(policy.inputs())),
+        scale_(scale),
+        weight_(weight) {}
+  int nb_actions() const override { return episode_.config().nb_actions(); }
+  int observation_size() const override { return episode_.config().observation_size(); }
+  std::string action_label(int action) const override {
+    return episode_.config().action_label(action);
+  }
+  void reset(std::uint64_t seed) override {
+    episode_.reset(seed);
+    agreement_ = 0;
+  }
+  const double* observation() const override { return episode_.observation(); }
+  bool step(int action) override {
+    agreement_ += teacher_probability(action);
+    return episode_.step(action) != Outcome::Running;
+  }
+  double score() const override { return episode_.tpg_score() + weight_ * agreement_; }
+
+ private:
+  // Softmax of the policy's logits at the current observation, at `action` (in double: the
+  // logits are float, the sum of exponentials is not needed in float).
+  double teacher_probability(int action) {
+    network_input(episode_.observation(), policy_.inputs(), scale_, input_.data());
+    const float* z = policy_.forward(input_.data(), 1);
+    const int n = policy_.outputs();
+    float top = z[0];
+    for (int a = 1; a < n; ++a) top = std::max(top, z[a]);
+    double sum = 0;
+    for (int a = 0; a < n; ++a) sum += std::exp(static_cast<double>(z[a] - top));
+    return std::exp(static_cast<double>(z[action] - top)) / sum;
+  }
+
+  E episode_;
+  Mlp<float> policy_;
+  AlignedVector<float> input_;
+  double scale_, weight_;
+  double agreement_ = 0;  // sum of the teacher's probabilities of the actions taken
+};
+
+}  // namespace
+
+tpg::EnvironmentFactory teacher_environment_factory(const env::EnvConfig& env,
+                                                    const PpoModel& teacher,
+                                                    const TeacherSetup& setup,
+                                                    const std::string& origin) {
+  if (teacher.policy.inputs() != env.observation_size() ||
+      teacher.policy.outputs() != env.nb_actions())
+    throw ConfigError(origin + ": the teacher reads " + std::to_string(teacher.policy.inputs()) +
+                      " values and chooses among " + std::to_string(teacher.policy.outputs()) +
+                      " actions; the environment has " + env.observation_description() + " and " +
+                      std::to_string(env.nb_actions()) + " actions");
+  if (!std::isfinite(setup.weight) || setup.weight <= 0)
+    throw ConfigError(origin + ": the teacher's weight must be finite and > 0 (got " +
+                      std::to_string(setup.weight) + ")");
+  auto policy = std::make_shared<const Mlp<float>>(teacher.policy);
+  const double scale = teacher.observation_scale();
+  const double weight = setup.weight;
+  if (const forest::ForestConfig* forest = env.forest())
+    return [forest = *forest, policy, scale, weight] {
+      return std::make_unique<TeacherLearningEnvironment<env::ForestEpisode>>(forest, *policy,
+                                                                              scale, weight);
+    };
+  return [corridor = *env.corridor(), policy, scale, weight] {
+    return std::make_unique<TeacherLearningEnvironment<env::CorridorEpisode>>(corridor, *policy,
+                                                                              scale, weight);
+  };
+}
+
+nlohmann::json teacher_description(const std::filesystem::path& model_file,
+                                   const TeacherSetup& setup) {
+  return {{"model", model_file.string()},
+          {"sha256", sha256_hex(read_file(model_file))},
+          {"weight", setup.weight}};
+}
+
+}  // namespace tpgx::ppo
