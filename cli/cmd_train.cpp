@@ -342,8 +342,8 @@ void register_train_commands(CLI::App& app, Registry& registry) {
                    "on the agent's own episodes; docs/training.md, \"Teacher\")")
       ->check(CLI::ExistingFile);
   train->add_option("--teacher-weight", t->teacher_weight,
-                    "points per step of full agreement with the teacher (default 0.25; the goal is "
-                    "worth 100)");
+                    "points taken off for disagreeing with the teacher on every step (default 50; "
+                    "the goal is worth 100)");
   train->add_flag("--json", t->json, "one JSON object per generation on stdout");
   train->add_option("--curve", t->curve,
                     "learning curve CSV: evaluation accuracy against environment steps, rewritten "

@@ -13,7 +13,9 @@
 # THREADS (default: all cores; results do not depend on it), TAG (default: SETUP-curriculum),
 # PARAMS (default examples/params/study_best.json; examples/params/study_best_validation.json
 #   keeps each run's root by its own validation forests, docs/training.md),
-# VALIDATION_SEEDS (default 1000..1099): the forests that choose among the runs.
+# VALIDATION_SEEDS (default 1000..1099): the forests that choose among the runs,
+# TEACHER (default none): a PPO model that shapes the training score (`train --teacher`,
+#   docs/training.md), with TEACHER_WEIGHT (default: the command's, 50).
 # Runs resume from their own checkpoints, so running again with a larger GENERATIONS continues
 # them.
 set -euo pipefail
@@ -23,6 +25,9 @@ OUT=${2:-build/curriculum}
 read -r -a FROM_LIST <<< "${FROM:-}"
 INIT=()
 [ ${#FROM_LIST[@]} -gt 0 ] && INIT=(--init-population "${FROM_LIST[@]}")
+TEACH=()
+[ -n "${TEACHER:-}" ] && TEACH=(--teacher "$TEACHER")
+[ -n "${TEACHER_WEIGHT:-}" ] && TEACH+=(--teacher-weight "$TEACHER_WEIGHT")
 SETUP=${SETUP:-static100}
 SEEDS=${SEEDS:-1 2 3}
 GENERATIONS=${GENERATIONS:-250}
@@ -37,7 +42,7 @@ for seed in $SEEDS; do
   run="$TAG-$seed"
   start=$(date +%s)
   "$CLI" train --env "examples/envs/$SETUP.json" --params "$PARAMS" --seed "$seed" --threads "$THREADS" \
-    --generations "$GENERATIONS" --checkpoint "$OUT/checkpoints/$run" --resume "${INIT[@]}" \
+    --generations "$GENERATIONS" --checkpoint "$OUT/checkpoints/$run" --resume "${INIT[@]}" "${TEACH[@]}" \
     -o "$OUT/agents/$run.json" --json > "$OUT/logs/$run.jsonl" 2> "$OUT/logs/$run.log"
   echo "$run: $(( $(date +%s) - start )) s, $THREADS threads" >> "$OUT/logs/wall_times.txt"
   "$CLI" eval "$OUT/agents/$run.json" --env "examples/envs/$SETUP.json" --seeds "$VALIDATION_SEEDS" \

@@ -33,34 +33,37 @@ class TeacherLearningEnvironment final : public tpg::LearningEnvironment {
   }
   void reset(std::uint64_t seed) override {
     episode_.reset(seed);
-    agreement_ = 0;
+    disagreement_ = 0;
+    steps_ = 0;
   }
   const double* observation() const override { return episode_.observation(); }
   bool step(int action) override {
-    agreement_ += teacher_probability(action);
+    disagreement_ += disagreement(action);
+    ++steps_;
     return episode_.step(action) != Outcome::Running;
   }
-  double score() const override { return episode_.tpg_score() + weight_ * agreement_; }
+  double score() const override {
+    return episode_.tpg_score() - weight_ * (steps_ > 0 ? disagreement_ / steps_ : 0.0);
+  }
 
  private:
-  // Softmax of the policy's logits at the current observation, at `action` (in double: the
-  // logits are float, the sum of exponentials is not needed in float).
-  double teacher_probability(int action) {
+  // 1 - p(action) / max_a p(a) at the current observation: the softmax's normaliser cancels,
+  // leaving 1 - exp(z[action] - max z) over the policy's logits.
+  double disagreement(int action) {
     network_input(episode_.observation(), policy_.inputs(), scale_, input_.data());
     const float* z = policy_.forward(input_.data(), 1);
     const int n = policy_.outputs();
     float top = z[0];
     for (int a = 1; a < n; ++a) top = std::max(top, z[a]);
-    double sum = 0;
-    for (int a = 0; a < n; ++a) sum += std::exp(static_cast<double>(z[a] - top));
-    return std::exp(static_cast<double>(z[action] - top)) / sum;
+    return 1.0 - std::exp(static_cast<double>(z[action]) - static_cast<double>(top));
   }
 
   E episode_;
   Mlp<float> policy_;
   AlignedVector<float> input_;
   double scale_, weight_;
-  double agreement_ = 0;  // sum of the teacher's probabilities of the actions taken
+  double disagreement_ = 0;  // sum of the per-step disagreements of this episode
+  int steps_ = 0;
 };
 
 }  // namespace

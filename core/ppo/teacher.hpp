@@ -1,16 +1,19 @@
 #pragma once
 // A trained PPO model as the teacher of a TPG training run (policy distillation, on the student's
 // own states as in DAgger): every training episode runs on the real environment with the TPG
-// root acting, and at each step the teacher's policy network says how likely it finds the action
-// the root took. An episode's score is then
+// root acting, and at each step the teacher's policy network says how far the action the root
+// took is from the one it prefers. An episode's score is then
 //
-//   tpg_score + weight * (sum over the episode's steps of p_teacher(action | observation))
+//   tpg_score - weight * (mean over the episode's steps of 1 - p_teacher(action) / max_a p_teacher(a))
 //
-// A sum, not a mean: a mean pays an early crash that agreed as well as a long flight that agreed,
-// and the search then learns to agree and crash. With the sum, agreement counts for as long as
-// the root flies, and a root that reaches the goal with the teacher's decisions earns about
-// weight * (steps to the goal) on top of the goal reward. The teacher only shapes the search:
-// validation and every evaluation use the environment's own score (docs/training.md, "Teacher").
+// The per-step term is 0 for the teacher's own choice, near 0 for an action it finds almost as
+// good (fwd 0.9 against fwd 1.0 in the open) and near 1 for one it rules out (a slow slide
+// towards a tree it would dodge fast), so the penalty gathers on the few steps that decide an
+// episode. A mean of a penalty, because both other forms were measured to mislead the search on
+// the dynamic forest (docs/training.md, "Teacher"): a mean of a bonus pays an agreeing crash as
+// well as an agreeing flight, a sum pays flying the open stretches the teacher's way far more
+// than the dodges. The teacher only shapes the search: validation and every evaluation use the
+// environment's own score.
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -22,10 +25,10 @@
 namespace tpgx::ppo {
 
 struct TeacherSetup {
-  double weight = 0.25;  // points per step of full agreement (the goal reward is 100)
+  double weight = 50;  // points for disagreeing on every step (the goal reward is 100)
 };
 
-// Learning environments of `env`'s kind whose score adds the teacher's agreement. The model must
+// Learning environments of `env`'s kind whose score subtracts the teacher's disagreement. The model must
 // read env.observation_size() values and choose among env.nb_actions() actions; throws
 // tpgx::ConfigError naming `origin` otherwise, or for a weight that is not finite and > 0.
 tpg::EnvironmentFactory teacher_environment_factory(const env::EnvConfig& env,

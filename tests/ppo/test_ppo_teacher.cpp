@@ -1,5 +1,5 @@
 // A PPO model as the teacher of TPG training (core/ppo/teacher.hpp): the training score is the
-// environment's plus the weighted sum of the teacher's probabilities of the actions taken,
+// environment's minus the weighted mean disagreement with the teacher over the episode,
 // validation keeps the environment's own score, the run records its teacher and a checkpoint of
 // another teacher is refused; `train --teacher` end to end.
 #include <gtest/gtest.h>
@@ -30,34 +30,40 @@ using tpgx::testing::CliResult;
 using tpgx::testing::ScratchDir;
 using tpgx::testing::shell_word;
 
-// The teacher's probability of `action`, computed here from the logits in long double.
-double softmax_at(Mlp<float>& net, double scale, const double* observation, int action) {
-  std::vector<float> input(static_cast<std::size_t>(net.inputs()));
+// 1 - p(action) / max p over the teacher's softmax, computed here in long double from the
+// probabilities themselves.
+double disagreement_at(Mlp<float>& net, double scale, const double* observation, int action) {
+  AlignedVector<float> input(static_cast<std::size_t>(net.inputs()));
   for (int i = 0; i < net.inputs(); ++i) input[i] = static_cast<float>(observation[i] * scale);
-  AlignedVector<float> aligned(input.begin(), input.end());
-  const float* z = net.forward(aligned.data(), 1);
-  long double sum = 0;
-  for (int a = 0; a < net.outputs(); ++a) sum += std::exp(static_cast<long double>(z[a]));
-  return static_cast<double>(std::exp(static_cast<long double>(z[action])) / sum);
+  const float* z = net.forward(input.data(), 1);
+  long double sum = 0, top = 0;
+  std::vector<long double> p(static_cast<std::size_t>(net.outputs()));
+  for (int a = 0; a < net.outputs(); ++a) sum += p[a] = std::exp(static_cast<long double>(z[a]));
+  for (long double& v : p) top = std::max(top, v /= sum);
+  return static_cast<double>(1 - p[action] / top);
 }
 
-TEST(Teacher, ScoreIsTheEnvironmentsPlusTheWeightedSumOfAgreement) {
+TEST(Teacher, ScoreIsTheEnvironmentsMinusTheWeightedMeanDisagreement) {
   const forest::ForestConfig forest = testing::static50();
   const PpoModel model(PpoConfig{}, forest, 5);
-  const double weight = 0.5;
+  const double weight = 30;
   auto env = teacher_environment_factory(forest, model, {weight}, "model.json")();
   forest::ForestEnv plain(forest);
   Mlp<float> net = model.policy;
-  for (const std::uint64_t seed : {3ULL, 11ULL}) {
-    env->reset(seed);
-    plain.reset(seed);
-    double agreement = 0;
+  std::vector<double> means;
+  for (const int sideways : {15, 4}) {
+    env->reset(3);
+    plain.reset(3);
+    double disagreement = 0;
     int steps = 0;
     bool done = false;
     while (!done && steps < 400) {
-      // Mostly forward, sometimes sideways: an episode of some length, several actions.
-      const int action = steps % 7 == 0 ? 15 : 8;
-      agreement += softmax_at(net, model.observation_scale(), plain.observation(), action);
+      // Mostly one forward speed, sometimes another action: episodes of some length.
+      const int action = steps % 7 == 0 ? sideways : 8;
+      const double d = disagreement_at(net, model.observation_scale(), plain.observation(), action);
+      EXPECT_GE(d, 0);
+      EXPECT_LT(d, 1);
+      disagreement += d;
       for (int i = 0; i < forest.n_lidar_beams; ++i)
         ASSERT_EQ(env->observation()[i], plain.observation()[i]);
       done = env->step(action);
@@ -65,12 +71,22 @@ TEST(Teacher, ScoreIsTheEnvironmentsPlusTheWeightedSumOfAgreement) {
       ++steps;
     }
     EXPECT_GT(steps, 10);
-    EXPECT_GT(agreement, 0);
-    EXPECT_NEAR(env->score(), plain.tpg_score() + weight * agreement, 1e-9);
+    means.push_back(disagreement / steps);
+    EXPECT_NEAR(env->score(), plain.tpg_score() - weight * disagreement / steps, 1e-9);
   }
-  // reset starts the sum again.
+  EXPECT_GT(means[0], 0);
+  EXPECT_NE(means[0], means[1]);  // other actions, another disagreement
+  // reset starts again; before any step the score is the environment's.
   env->reset(3);
   plain.reset(3);
+  EXPECT_DOUBLE_EQ(env->score(), plain.tpg_score());
+  // Acting as the teacher does (its greedy choice) costs nothing.
+  const train::Policy greedy = greedy_policy(model)();
+  for (int step = 0; step < 50; ++step) {
+    const int action = greedy(plain.observation());
+    plain.step(action);
+    if (env->step(action)) break;
+  }
   EXPECT_DOUBLE_EQ(env->score(), plain.tpg_score());
 }
 
@@ -123,7 +139,7 @@ TEST(Teacher, TrainingValidatesOnTheEnvironmentsScoreAndRecordsTheTeacher) {
   const auto dir = testing::scratch_dir();
   const PpoModel model(PpoConfig{}, testing::static50(), 9);
   save_model(model, dir / "teacher.json");
-  const tpg::TrainerSetup setup = teacher_setup(2, 0.25, dir / "teacher.json");
+  const tpg::TrainerSetup setup = teacher_setup(2, 50, dir / "teacher.json");
   tpg::Trainer t(setup);
   for (int g = 0; g < 4; ++g) t.run_generation();
   const tpg::Agent agent = t.best_agent();
@@ -143,7 +159,7 @@ TEST(Teacher, TrainingValidatesOnTheEnvironmentsScoreAndRecordsTheTeacher) {
   // Provenance names the teacher by its bytes.
   ASSERT_TRUE(agent.provenance.contains("teacher"));
   EXPECT_EQ(agent.provenance["teacher"]["sha256"], sha256_hex(read_file(dir / "teacher.json")));
-  EXPECT_EQ(agent.provenance["teacher"]["weight"], 0.25);
+  EXPECT_EQ(agent.provenance["teacher"]["weight"], 50);
 
   // The teacher changes the search: the training scores are not the environment's.
   tpg::TrainerSetup without = setup;
@@ -159,15 +175,15 @@ TEST(Teacher, TrainingValidatesOnTheEnvironmentsScoreAndRecordsTheTeacher) {
   // The same agent at one thread, and after a checkpoint and resume; a checkpoint of another
   // teacher, or of none, is refused.
   {
-    tpg::Trainer first(teacher_setup(1, 0.25, dir / "teacher.json"));
+    tpg::Trainer first(teacher_setup(1, 50, dir / "teacher.json"));
     for (int g = 0; g < 2; ++g) first.run_generation();
     first.save_checkpoint(dir / "ck.cbor");
   }
-  tpg::Trainer resumed(teacher_setup(1, 0.25, dir / "teacher.json"));
+  tpg::Trainer resumed(teacher_setup(1, 50, dir / "teacher.json"));
   resumed.load_checkpoint(dir / "ck.cbor");
   for (int g = 2; g < 4; ++g) resumed.run_generation();
   EXPECT_EQ(tpg::agent_file_text(resumed.best_agent()), tpg::agent_file_text(agent));
-  tpg::Trainer other_weight(teacher_setup(1, 0.5, dir / "teacher.json"));
+  tpg::Trainer other_weight(teacher_setup(1, 20, dir / "teacher.json"));
   EXPECT_THROW(other_weight.load_checkpoint(dir / "ck.cbor"), ConfigError);
   tpg::Trainer no_teacher(without);
   try {
@@ -194,11 +210,11 @@ TEST(Teacher, CliTrainsWithATeacherAndRefusesBadUse) {
     return tpgx::testing::run_cli(scratch.path(), base + args);
   };
 
-  const CliResult ok = run(static50 + "--teacher " + teacher + " --teacher-weight 0.5 -o " +
+  const CliResult ok = run(static50 + "--teacher " + teacher + " --teacher-weight 20 -o " +
                            shell_word((scratch / "a.json").string()));
   ASSERT_EQ(ok.code, 0) << ok.err;
   const tpg::Agent agent = tpg::load_agent(scratch / "a.json");
-  EXPECT_EQ(agent.provenance["teacher"]["weight"], 0.5);
+  EXPECT_EQ(agent.provenance["teacher"]["weight"], 20);
   EXPECT_EQ(agent.provenance["teacher"]["sha256"], sha256_hex(read_file(scratch / "teacher.json")));
 
   struct Bad {
