@@ -51,7 +51,7 @@ extern "C" void on_interrupt(int sig) {
 
 struct TrainOptions {
   std::string env, params, output, checkpoint_dir, algo = "tpg", ppo_config, curve, teacher;
-  double teacher_weight = ppo::TeacherSetup{}.weight;
+  std::optional<double> teacher_weight;      // absent: TeacherSetup's default
   std::vector<std::string> init_population;  // one checkpoint, or several to merge
   std::uint64_t seed = 0, steps = 0;
   int generations = -1;
@@ -71,11 +71,11 @@ int run_train(const TrainOptions& o) {
   for (const std::string& start : o.init_population) refuse_output_over_input(o.output, {start});
   if (o.algo == "ppo" && !o.teacher.empty())
     throw tpgx::ConfigError("--teacher: a teacher shapes TPG training only (--algo tpg)");
-  if (o.teacher.empty() && o.teacher_weight != ppo::TeacherSetup{}.weight)
+  if (o.teacher.empty() && o.teacher_weight)
     throw tpgx::ConfigError("--teacher-weight: needs --teacher MODEL");
-  if (!std::isfinite(o.teacher_weight) || o.teacher_weight <= 0)
+  if (o.teacher_weight && !(std::isfinite(*o.teacher_weight) && *o.teacher_weight > 0))
     throw tpgx::ConfigError("--teacher-weight: expected a finite number > 0, found " +
-                            std::to_string(o.teacher_weight));
+                            std::to_string(*o.teacher_weight));
   if (o.algo == "ppo") {
     if (mpi_session().size() > 1)
       throw AgreedError(
@@ -120,7 +120,7 @@ int run_train(const TrainOptions& o) {
     setup.make_environment = train::environment_factory(env);
     if (!o.teacher.empty()) {
       // The teacher shapes the training score only; validation keeps the environment's score.
-      const ppo::TeacherSetup teacher{o.teacher_weight};
+      const ppo::TeacherSetup teacher{o.teacher_weight.value_or(ppo::TeacherSetup{}.weight)};
       setup.make_validation_environment = setup.make_environment;
       setup.make_environment = ppo::teacher_environment_factory(env, ppo::load_model(o.teacher),
                                                                 teacher, "--teacher " + o.teacher);

@@ -1,9 +1,9 @@
 #include "core/ppo/teacher.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
-#include <vector>
 
 #include "core/env/episode.hpp"
 #include "core/util/atomic_file.hpp"

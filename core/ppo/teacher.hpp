@@ -4,15 +4,17 @@
 // root acting, and at each step the teacher's policy network says how far the action the root
 // took is from the one it prefers. An episode's score is then
 //
-//   tpg_score - weight * (mean over the episode's steps of 1 - p_teacher(action) / max_a p_teacher(a))
+//   tpg_score - weight * mean over the episode's steps of (1 - p(action) / max_a p(a))
+//
+// with p the teacher's softmax at the observation of that step.
 //
 // The per-step term is 0 for the teacher's own choice, near 0 for an action it finds almost as
 // good (fwd 0.9 against fwd 1.0 in the open) and near 1 for one it rules out (a slow slide
 // towards a tree it would dodge fast), so the penalty gathers on the few steps that decide an
-// episode. A mean of a penalty, because both other forms were measured to mislead the search on
+// episode. A mean of a penalty, because the bonus forms tried first rewarded the wrong thing on
 // the dynamic forest (docs/training.md, "Teacher"): a mean of a bonus pays an agreeing crash as
-// well as an agreeing flight, a sum pays flying the open stretches the teacher's way far more
-// than the dodges. The teacher only shapes the search: validation and every evaluation use the
+// well as an agreeing flight, and a sum pays flying the open stretches the teacher's way far
+// more than the dodges. The teacher only shapes the search: validation and every evaluation use the
 // environment's own score.
 #include <nlohmann/json.hpp>
 
@@ -28,8 +30,8 @@ struct TeacherSetup {
   double weight = 50;  // points for disagreeing on every step (the goal reward is 100)
 };
 
-// Learning environments of `env`'s kind whose score subtracts the teacher's disagreement. The model must
-// read env.observation_size() values and choose among env.nb_actions() actions; throws
+// Learning environments of `env`'s kind whose score subtracts the teacher's disagreement. The model
+// must read env.observation_size() values and choose among env.nb_actions() actions; throws
 // tpgx::ConfigError naming `origin` otherwise, or for a weight that is not finite and > 0.
 tpg::EnvironmentFactory teacher_environment_factory(const env::EnvConfig& env,
                                                     const PpoModel& teacher,
