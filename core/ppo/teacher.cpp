@@ -72,9 +72,13 @@ tpg::EnvironmentFactory teacher_environment_factory(const env::EnvConfig& env,
                                                     const PpoModel& teacher,
                                                     const TeacherSetup& setup,
                                                     const std::string& origin) {
-  if (teacher.policy.inputs() != env.observation_size() ||
-      teacher.policy.outputs() != env.nb_actions())
-    throw ConfigError(origin + ": the teacher reads " + std::to_string(teacher.policy.inputs()) +
+  // A teacher of one scan may teach an agent that also sees the previous scan: it reads the
+  // current scan, the first scan_size() values of the observation.
+  const int inputs = teacher.policy.inputs();
+  const bool reads_current_scan =
+      inputs == env.observation_size() || (env.previous_scan() && inputs == env.scan_size());
+  if (!reads_current_scan || teacher.policy.outputs() != env.nb_actions())
+    throw ConfigError(origin + ": the teacher reads " + std::to_string(inputs) +
                       " values and chooses among " + std::to_string(teacher.policy.outputs()) +
                       " actions; the environment has " + env.observation_description() + " and " +
                       std::to_string(env.nb_actions()) + " actions");

@@ -31,8 +31,10 @@ struct TeacherSetup {
 };
 
 // Learning environments of `env`'s kind whose score subtracts the teacher's disagreement. The model
-// must read env.observation_size() values and choose among env.nb_actions() actions; throws
-// tpgx::ConfigError naming `origin` otherwise, or for a weight that is not finite and > 0.
+// must read env.observation_size() values, or env.scan_size() when the environment adds the
+// previous scan (the teacher then sees the current scan), and choose among env.nb_actions()
+// actions; throws tpgx::ConfigError naming `origin` otherwise, or for a weight that is not
+// finite and > 0.
 tpg::EnvironmentFactory teacher_environment_factory(const env::EnvConfig& env,
                                                     const PpoModel& teacher,
                                                     const TeacherSetup& setup,

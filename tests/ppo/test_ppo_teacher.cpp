@@ -93,19 +93,48 @@ TEST(Teacher, ScoreIsTheEnvironmentsMinusTheWeightedMeanDisagreement) {
 TEST(Teacher, RefusesAModelOfOtherShapeAndAWeightThatIsNotPositive) {
   const forest::ForestConfig forest = testing::static50();
   const PpoModel model(PpoConfig{}, forest, 5);
-  forest::ForestConfig two_scans = forest;
-  two_scans.previous_scan = true;
+  forest::ForestConfig wide = forest;
+  wide.n_lidar_beams = 36;
   try {
-    teacher_environment_factory(two_scans, model, {}, "--teacher m.json");
-    FAIL() << "a 72-input teacher was accepted for 144 inputs";
+    teacher_environment_factory(wide, model, {}, "--teacher m.json");
+    FAIL() << "a 72-beam teacher was accepted for 36 beams";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("--teacher m.json: the teacher reads 72 values"),
               std::string::npos)
         << e.what();
-    EXPECT_NE(std::string(e.what()).find("144 inputs"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("36 LiDAR beams"), std::string::npos) << e.what();
   }
+  forest::ForestConfig fewer_actions = forest;
+  fewer_actions.nb_actions = 20;
+  EXPECT_THROW(teacher_environment_factory(fewer_actions, model, {}, "m.json"), ConfigError);
   for (const double w : {0.0, -1.0, std::nan("")})
     EXPECT_THROW(teacher_environment_factory(forest, model, {w}, "m.json"), ConfigError);
+}
+
+// With "previous_scan", the teacher of one scan reads the current scan: the first 72 values.
+TEST(Teacher, AOneScanTeacherTeachesAnAgentThatSeesThePreviousScanToo) {
+  const forest::ForestConfig forest = testing::static50();
+  forest::ForestConfig two_scans = forest;
+  two_scans.previous_scan = true;
+  const PpoModel model(PpoConfig{}, forest, 5);
+  auto env = teacher_environment_factory(two_scans, model, {40}, "m.json")();
+  ASSERT_EQ(env->observation_size(), 144);
+  forest::ForestEnv plain(two_scans);
+  Mlp<float> net = model.policy;
+  env->reset(5);
+  plain.reset(5);
+  double disagreement = 0;
+  int steps = 0;
+  for (bool done = false; !done && steps < 60; ++steps) {
+    const int action = steps % 5 == 0 ? 33 : 8;
+    disagreement += disagreement_at(net, model.observation_scale(), plain.observation(), action);
+    done = env->step(action);
+    plain.step(action);
+  }
+  EXPECT_NEAR(env->score(), plain.tpg_score() - 40 * disagreement / steps, 1e-9);
+  // A two-scan teacher cannot teach a one-scan agent.
+  const PpoModel wide_model(PpoConfig{}, two_scans, 5);
+  EXPECT_THROW(teacher_environment_factory(forest, wide_model, {}, "m.json"), ConfigError);
 }
 
 tpg::TrainParams tiny_params() {
@@ -220,15 +249,15 @@ TEST(Teacher, CliTrainsWithATeacherAndRefusesBadUse) {
   struct Bad {
     std::string args, message;
   };
-  const std::string previous_scan_env =
-      shell_word(std::string(TPGX_SOURCE_DIR) + "/examples/envs/dynamic_previous_scan.json");
+  const std::string corridor_env =
+      shell_word(std::string(TPGX_SOURCE_DIR) + "/examples/envs/corridor.json");
   for (const Bad& bad : std::vector<Bad>{
            {static50 + "--teacher-weight 0.5", "--teacher-weight: needs --teacher MODEL"},
            {static50 + "--teacher " + teacher + " --teacher-weight 0",
             "--teacher-weight: expected a finite"},
            {static50 + "--teacher " + teacher + " --teacher-weight nan", "--teacher-weight"},
            {static50 + "--algo ppo --steps 100 --teacher " + teacher, "--algo tpg"},
-           {"--teacher " + teacher + " --env " + previous_scan_env, "the teacher reads 72 values"},
+           {"--teacher " + teacher + " --env " + corridor_env, "the teacher reads 72 values"},
        }) {
     const CliResult r = run(bad.args + " -o " + shell_word((scratch / "bad.json").string()));
     EXPECT_EQ(r.code, 2) << bad.args << "\n" << r.err;
