@@ -31,3 +31,16 @@ def test_benchmark_script_runs():
     out = run(SOURCE / "python/benchmarks/env_steps.py", "--env", STATIC50, "--seconds", 0.05,
               "--repeats", 1, "--n", 4, "--threads", 1, 2, "--cli", cli_path())
     assert "VectorForestEnv n=4, threads=2, copy=False" in out and "x bench sim" in out
+
+
+def test_where_agents_crash_example():
+    agents = SOURCE / "examples/agents"
+    out = run(SOURCE / "examples/python/where_agents_crash.py", agents / "dynamic.json",
+              agents / "ppo_dynamic.json", "--seeds", "1000..1019")
+    lines = out.splitlines()
+    assert lines[0].startswith(f"{agents / 'dynamic.json'}: goals ") and "moving rows" in lines[0]
+    # The teacher's own choices are always the teacher's.
+    assert "the teacher's choice: 100.0% of" in out
+    out = run(SOURCE / "examples/python/where_agents_crash.py", agents / "dynamic.json",
+              "--seeds", "1000..1009", "--static-part-agent", agents / "static100.json")
+    assert f"{agents / 'static100.json'} then {agents / 'dynamic.json'}: goals" in out
