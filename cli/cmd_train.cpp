@@ -24,6 +24,7 @@
 #include "core/forest/config.hpp"
 #include "core/ppo/model.hpp"
 #include "core/ppo/teacher.hpp"
+#include "core/ppo/teacher_states.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/evolution/trainer.hpp"
 #include "core/train/forest_task.hpp"
@@ -51,7 +52,9 @@ extern "C" void on_interrupt(int sig) {
 
 struct TrainOptions {
   std::string env, params, output, checkpoint_dir, algo = "tpg", ppo_config, curve, teacher;
-  std::optional<double> teacher_weight;      // absent: TeacherSetup's default
+  std::optional<double> teacher_weight;  // absent: TeacherSetup's default
+  std::optional<int> teacher_states;     // the supervised form (TeacherStatesSetup)
+  std::optional<double> teacher_epsilon;
   std::vector<std::string> init_population;  // one checkpoint, or several to merge
   std::uint64_t seed = 0, steps = 0;
   int generations = -1;
@@ -66,16 +69,63 @@ std::string format_duration(double s) {
   return buf;
 }
 
+// The teacher's options only make sense together: refused (exit status 2) otherwise.
+void check_teacher_options(const TrainOptions& o) {
+  if (o.algo == "ppo" && !o.teacher.empty())
+    throw tpgx::ConfigError("--teacher: a teacher shapes TPG training only (--algo tpg)");
+  for (const auto& [given, name] : {std::pair{o.teacher_weight.has_value(), "--teacher-weight"},
+                                    std::pair{o.teacher_states.has_value(), "--teacher-states"},
+                                    std::pair{o.teacher_epsilon.has_value(), "--teacher-epsilon"}})
+    if (given && o.teacher.empty())
+      throw tpgx::ConfigError(std::string(name) + ": needs --teacher MODEL");
+  if (o.teacher_weight && o.teacher_states)
+    throw tpgx::ConfigError(
+        "--teacher-weight: weighs the teacher in flights; --teacher-states scores the states "
+        "alone");
+  if (o.teacher_epsilon && !o.teacher_states)
+    throw tpgx::ConfigError("--teacher-epsilon: needs --teacher-states N");
+  if (o.teacher_weight && !(std::isfinite(*o.teacher_weight) && *o.teacher_weight > 0))
+    throw tpgx::ConfigError("--teacher-weight: expected a finite number > 0, found " +
+                            std::to_string(*o.teacher_weight));
+  if (o.teacher_epsilon && !(*o.teacher_epsilon >= 0 && *o.teacher_epsilon <= 1))
+    throw tpgx::ConfigError("--teacher-epsilon: expected a number in [0, 1], found " +
+                            std::to_string(*o.teacher_epsilon));
+}
+
+// Training against a teacher (docs/training.md, "Teacher"): its score replaces the training
+// environment's; validation keeps the environment's own score.
+void add_teacher(const TrainOptions& o, const env::EnvConfig& env, tpg::TrainerSetup& setup,
+                 std::ostream& log) {
+  const std::string origin = "--teacher " + o.teacher;
+  const ppo::PpoModel model = ppo::load_model(o.teacher);
+  setup.make_validation_environment = setup.make_environment;
+  setup.teacher_description = ppo::teacher_description(o.teacher);
+  if (!o.teacher_states) {
+    const ppo::TeacherSetup teacher{o.teacher_weight.value_or(ppo::TeacherSetup{}.weight)};
+    setup.make_environment = ppo::teacher_environment_factory(env, model, teacher, origin);
+    setup.teacher_description["weight"] = teacher.weight;
+    return;
+  }
+  ppo::TeacherStatesSetup states_setup;
+  states_setup.count = *o.teacher_states;
+  states_setup.epsilon = o.teacher_epsilon.value_or(states_setup.epsilon);
+  states_setup.seed = o.seed;
+  auto states = std::make_shared<const ppo::TeacherStates>(
+      ppo::collect_teacher_states(env, model, states_setup, origin));
+  log << "teacher: " << states->count() << " states from its flights (epsilon "
+      << states_setup.epsilon << ")\n";
+  setup.make_environment = ppo::teacher_states_factory(std::move(states), env, states_setup);
+  setup.teacher_description["states"] = states_setup.count;
+  setup.teacher_description["epsilon"] = states_setup.epsilon;
+  setup.teacher_description["states_per_episode"] = states_setup.states_per_episode;
+}
+
 int run_train(const TrainOptions& o) {
   refuse_output_over_input(o.output, {o.env, o.params, o.ppo_config, o.curve, o.teacher});
   for (const std::string& start : o.init_population) refuse_output_over_input(o.output, {start});
   if (o.algo == "ppo" && !o.teacher.empty())
     throw tpgx::ConfigError("--teacher: a teacher shapes TPG training only (--algo tpg)");
-  if (o.teacher.empty() && o.teacher_weight)
-    throw tpgx::ConfigError("--teacher-weight: needs --teacher MODEL");
-  if (o.teacher_weight && !(std::isfinite(*o.teacher_weight) && *o.teacher_weight > 0))
-    throw tpgx::ConfigError("--teacher-weight: expected a finite number > 0, found " +
-                            std::to_string(*o.teacher_weight));
+  check_teacher_options(o);
   if (o.algo == "ppo") {
     if (mpi_session().size() > 1)
       throw AgreedError(
@@ -118,14 +168,7 @@ int run_train(const TrainOptions& o) {
           << env.max_steps() << "\n";
     setup.params = params;
     setup.make_environment = train::environment_factory(env);
-    if (!o.teacher.empty()) {
-      // The teacher shapes the training score only; validation keeps the environment's score.
-      const ppo::TeacherSetup teacher{o.teacher_weight.value_or(ppo::TeacherSetup{}.weight)};
-      setup.make_validation_environment = setup.make_environment;
-      setup.make_environment = ppo::teacher_environment_factory(env, ppo::load_model(o.teacher),
-                                                                teacher, "--teacher " + o.teacher);
-      setup.teacher_description = ppo::teacher_description(o.teacher, teacher);
-    }
+    if (!o.teacher.empty()) add_teacher(o, env, setup, log);
     setup.run_seed = o.seed;
     setup.threads = worker_threads(o.threads > 0 ? o.threads : params.nbThreads);
     setup.environment_description = env::env_config_to_json(env);
@@ -344,6 +387,14 @@ void register_train_commands(CLI::App& app, Registry& registry) {
   train->add_option("--teacher-weight", t->teacher_weight,
                     "points taken off for disagreeing with the teacher on every step (default 50; "
                     "the goal is worth 100)");
+  train
+      ->add_option("--teacher-states", t->teacher_states,
+                   "distil on N states of the teacher's own flights instead of in flights: a "
+                   "root's training score is 100 x (1 - its mean disagreement there)")
+      ->check(CLI::Range(1, 10'000'000));
+  train->add_option("--teacher-epsilon", t->teacher_epsilon,
+                    "with --teacher-states: probability of a random action in the teacher's "
+                    "flights (default 0.3)");
   train->add_flag("--json", t->json, "one JSON object per generation on stdout");
   train->add_option("--curve", t->curve,
                     "learning curve CSV: evaluation accuracy against environment steps, rewritten "

@@ -9,6 +9,7 @@ add_library(tpgx_ppo STATIC
   mlp.cpp
   model.cpp
   teacher.cpp
+  teacher_states.cpp
   optimizer.cpp
   trainer.cpp)
 target_include_directories(tpgx_ppo PUBLIC ${CMAKE_SOURCE_DIR})

@@ -26,6 +26,29 @@
 
 namespace tpgx::ppo {
 
+// One thread's copy of the teacher's policy network (a forward pass writes its workspace).
+class TeacherNetwork {
+ public:
+  explicit TeacherNetwork(const PpoModel& teacher);
+  // 1 - p(action) / max_a p(a) at `observation` (the softmax's normaliser cancels: this is
+  // 1 - exp(z[action] - max z) over the logits); 0 for the teacher's own choice.
+  double disagreement(const double* observation, int action);
+  // The same for every action, into out[0, nb_actions).
+  void disagreements(const double* observation, double* out);
+
+ private:
+  const float* logits(const double* observation);
+  Mlp<float> policy_;
+  AlignedVector<float> input_;
+  double scale_;
+};
+
+// Throws tpgx::ConfigError naming `origin` unless the teacher reads env.observation_size()
+// values, or env.scan_size() when the environment adds the previous scan (the teacher then reads
+// the current scan, the observation's first values), and chooses among env.nb_actions() actions.
+void check_teacher_fits(const env::EnvConfig& env, const PpoModel& teacher,
+                        const std::string& origin);
+
 struct TeacherSetup {
   double weight = 50;  // points for disagreeing on every step (the goal reward is 100)
 };
@@ -41,8 +64,7 @@ tpg::EnvironmentFactory teacher_environment_factory(const env::EnvConfig& env,
                                                     const std::string& origin);
 
 // What a run records of its teacher (checkpoints, the agent's provenance): the model file's
-// name as given, the SHA-256 of its bytes and the weight.
-nlohmann::json teacher_description(const std::filesystem::path& model_file,
-                                   const TeacherSetup& setup);
+// name as given and the SHA-256 of its bytes; the command adds how the teacher is used.
+nlohmann::json teacher_description(const std::filesystem::path& model_file);
 
 }  // namespace tpgx::ppo

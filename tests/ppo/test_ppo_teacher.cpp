@@ -4,8 +4,10 @@
 // another teacher is refused; `train --teacher` end to end.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,7 @@
 #include "core/forest/env.hpp"
 #include "core/ppo/model.hpp"
 #include "core/ppo/teacher.hpp"
+#include "core/ppo/teacher_states.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/evolution/trainer.hpp"
 #include "core/util/atomic_file.hpp"
@@ -137,6 +140,68 @@ TEST(Teacher, AOneScanTeacherTeachesAnAgentThatSeesThePreviousScanToo) {
   EXPECT_THROW(teacher_environment_factory(forest, wide_model, {}, "m.json"), ConfigError);
 }
 
+TEST(TeacherStates, CollectedFromTheTeachersFlightsWithTheirDisagreements) {
+  const forest::ForestConfig forest = testing::static50();
+  const PpoModel model(PpoConfig{}, forest, 5);
+  TeacherStatesSetup setup;
+  setup.count = 700;
+  setup.seed = 3;
+  const TeacherStates a = collect_teacher_states(forest, model, setup, "m.json");
+  ASSERT_EQ(a.count(), 700u);
+  ASSERT_EQ(a.observation_size, 72);
+  ASSERT_EQ(a.disagreements.size(), 700u * 40u);
+  // Same setup, same states; another seed, other flights.
+  const TeacherStates again = collect_teacher_states(forest, model, setup, "m.json");
+  EXPECT_EQ(a.observations, again.observations);
+  EXPECT_EQ(a.disagreements, again.disagreements);
+  setup.seed = 4;
+  EXPECT_NE(collect_teacher_states(forest, model, setup, "m.json").observations, a.observations);
+  // Each row is the teacher's disagreement at that observation: 0 for its own choice.
+  Mlp<float> net = model.policy;
+  for (std::size_t row : {0u, 350u, 699u}) {
+    const double* obs = a.observations.data() + row * 72;
+    const double* d = a.disagreements.data() + row * 40;
+    EXPECT_EQ(*std::min_element(d, d + 40), 0.0);
+    for (int action : {0, 8, 31})
+      EXPECT_NEAR(d[action], disagreement_at(net, model.observation_scale(), obs, action), 1e-6);
+  }
+  setup.count = 0;
+  EXPECT_THROW(collect_teacher_states(forest, model, setup, "m.json"), ConfigError);
+  setup.count = 10;
+  setup.epsilon = 1.5;
+  EXPECT_THROW(collect_teacher_states(forest, model, setup, "m.json"), ConfigError);
+}
+
+TEST(TeacherStates, ScoreIsOneHundredTimesOneMinusTheMeanDisagreementOfTheSampledStates) {
+  auto states = std::make_shared<TeacherStates>();
+  states->observation_size = 72;
+  states->nb_actions = 40;
+  for (int row = 0; row < 3; ++row) {
+    states->observations.insert(states->observations.end(), 72, 0.1 * (row + 1));
+    for (int action = 0; action < 40; ++action)
+      states->disagreements.push_back(action == row ? 0.0 : 0.01 * (row + 1) * (action + 1));
+  }
+  TeacherStatesSetup setup;
+  setup.states_per_episode = 25;
+  auto env = teacher_states_factory(states, testing::static50(), setup)();
+  EXPECT_EQ(env->action_label(8), "fwd 0.9 m/s");
+  for (const std::uint64_t seed : {1ULL, 2ULL}) {
+    env->reset(seed);
+    double sum = 0;
+    std::set<int> seen;
+    for (int k = 0; k < 25; ++k) {
+      const int row = static_cast<int>(std::lround(env->observation()[5] * 10)) - 1;
+      ASSERT_GE(row, 0);
+      ASSERT_LT(row, 3);
+      seen.insert(row);
+      sum += states->disagreements[static_cast<std::size_t>(row) * 40 + 7];
+      EXPECT_EQ(env->step(7), k == 24);
+    }
+    EXPECT_EQ(seen.size(), 3u);  // 25 draws of 3 states
+    EXPECT_NEAR(env->score(), 100 * (1 - sum / 25), 1e-9);
+  }
+}
+
 tpg::TrainParams tiny_params() {
   tpg::TrainParams p =
       tpg::load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
@@ -160,7 +225,8 @@ tpg::TrainerSetup teacher_setup(int threads, double weight, const std::filesyste
   s.run_seed = 4;
   s.threads = threads;
   s.environment_description = forest::forest_config_to_json(forest);
-  s.teacher_description = teacher_description(file, {weight});
+  s.teacher_description = teacher_description(file);
+  s.teacher_description["weight"] = weight;
   return s;
 }
 
@@ -246,6 +312,19 @@ TEST(Teacher, CliTrainsWithATeacherAndRefusesBadUse) {
   EXPECT_EQ(agent.provenance["teacher"]["weight"], 20);
   EXPECT_EQ(agent.provenance["teacher"]["sha256"], sha256_hex(read_file(scratch / "teacher.json")));
 
+  const CliResult states =
+      run(static50 + "--teacher " + teacher + " --teacher-states 600 --teacher-epsilon 0.2 -o " +
+          shell_word((scratch / "s.json").string()));
+  ASSERT_EQ(states.code, 0) << states.err;
+  EXPECT_NE(states.err.find("teacher: 600 states from its flights (epsilon 0.2)"),
+            std::string::npos)
+      << states.err;
+  const nlohmann::json by_states = tpg::load_agent(scratch / "s.json").provenance["teacher"];
+  EXPECT_EQ(by_states["states"], 600);
+  EXPECT_EQ(by_states["epsilon"], 0.2);
+  EXPECT_EQ(by_states["states_per_episode"], 200);
+  EXPECT_FALSE(by_states.contains("weight"));
+
   struct Bad {
     std::string args, message;
   };
@@ -257,6 +336,14 @@ TEST(Teacher, CliTrainsWithATeacherAndRefusesBadUse) {
             "--teacher-weight: expected a finite"},
            {static50 + "--teacher " + teacher + " --teacher-weight nan", "--teacher-weight"},
            {static50 + "--algo ppo --steps 100 --teacher " + teacher, "--algo tpg"},
+           {static50 + "--teacher-states 100", "--teacher-states: needs --teacher MODEL"},
+           {static50 + "--teacher " + teacher + " --teacher-epsilon 0.1",
+            "--teacher-epsilon: needs --teacher-states N"},
+           {static50 + "--teacher " + teacher + " --teacher-states 100 --teacher-weight 3",
+            "--teacher-weight: weighs the teacher in flights"},
+           {static50 + "--teacher " + teacher + " --teacher-states 100 --teacher-epsilon 2",
+            "--teacher-epsilon: expected a number in [0, 1]"},
+           {static50 + "--teacher " + teacher + " --teacher-states 0", "--teacher-states"},
            {"--teacher " + teacher + " --env " + corridor_env, "the teacher reads 72 values"},
        }) {
     const CliResult r = run(bad.args + " -o " + shell_word((scratch / "bad.json").string()));
