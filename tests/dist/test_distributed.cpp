@@ -20,6 +20,7 @@
 #include "core/util/atomic_file.hpp"
 #include "core/util/json_config.hpp"
 #include "tests/common/cli.hpp"
+#include "tests/common/study_params.hpp"
 
 namespace tpgx {
 namespace {
@@ -54,12 +55,7 @@ testing::CliResult run_mpi(const ScratchDir& dir, int processes, const std::stri
 
 // A small run of the study's parameters (a few seconds), in one of the three rule sets.
 std::string write_params(const ScratchDir& dir, const std::string& variant) {
-  tpg::TrainParams p =
-      tpg::load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
-  p.tpg.nbRoots = 40;
-  p.nbIterationsPerPolicyEvaluation = 2;
-  p.maxNbActionsPerEval = 300;
-  p.archiveSize = 200;
+  tpg::TrainParams p = testing::small_study_params(40, 2, 300, 200);
   p.archivingProbability = 0.05;
   p.nbGenerations = 4;
   if (variant == "gegelati") p.evolution = tpg::EvolutionMode::kGegelati14;

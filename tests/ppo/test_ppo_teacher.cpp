@@ -23,6 +23,7 @@
 #include "core/util/json_config.hpp"
 #include "core/util/sha256.hpp"
 #include "tests/common/cli.hpp"
+#include "tests/common/study_params.hpp"
 #include "tests/common/trained_agent_suite.hpp"
 #include "tests/ppo/ppo_testing.hpp"
 
@@ -203,12 +204,7 @@ TEST(TeacherStates, ScoreIsOneHundredTimesOneMinusTheMeanDisagreementOfTheSample
 }
 
 tpg::TrainParams tiny_params() {
-  tpg::TrainParams p =
-      tpg::load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
-  p.tpg.nbRoots = 30;
-  p.nbIterationsPerPolicyEvaluation = 2;
-  p.maxNbActionsPerEval = 250;
-  p.archiveSize = 100;
+  tpg::TrainParams p = tpgx::testing::small_study_params(30, 2, 250, 100);
   p.doValidation = true;
   p.nbValidationEpisodes = 4;
   p.nbValidatedRootsPerGeneration = 3;

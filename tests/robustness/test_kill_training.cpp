@@ -19,6 +19,7 @@
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/evolution/params.hpp"
 #include "core/util/atomic_file.hpp"
+#include "tests/common/study_params.hpp"
 
 namespace tpgx {
 namespace {
@@ -69,12 +70,7 @@ TEST(KillTraining, RandomMomentsResumeToTheSameAgent) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   // A tiny configuration of the study's parameters.
-  tpg::TrainParams p =
-      tpg::load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
-  p.tpg.nbRoots = 30;
-  p.nbIterationsPerPolicyEvaluation = 1;
-  p.maxNbActionsPerEval = 200;
-  p.archiveSize = 100;
+  tpg::TrainParams p = testing::small_study_params(30, 1, 200, 100);
   p.archivingProbability = 0.05;
   p.nbGenerations = 8;
   write_file_atomic(dir / "params.json", tpg::train_params_to_json(p).dump());

@@ -17,6 +17,7 @@
 #include "core/train/root_selection.hpp"
 #include "core/util/atomic_file.hpp"
 #include "core/util/json_config.hpp"
+#include "tests/common/study_params.hpp"
 
 namespace tpgx {
 namespace {
@@ -24,12 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 
 tpg::TrainParams tiny_params() {
-  tpg::TrainParams p =
-      tpg::load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
-  p.tpg.nbRoots = 40;
-  p.nbIterationsPerPolicyEvaluation = 2;
-  p.maxNbActionsPerEval = 300;
-  p.archiveSize = 200;
+  tpg::TrainParams p = testing::small_study_params(40, 2, 300, 200);
   p.archivingProbability = 0.05;
   return p;
 }
