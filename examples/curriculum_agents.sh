@@ -15,7 +15,8 @@
 #   keeps each run's root by its own validation forests, docs/training.md),
 # VALIDATION_SEEDS (default 1000..1099): the forests that choose among the runs,
 # TEACHER (default none): a PPO model that shapes the training score (`train --teacher`,
-#   docs/training.md), with TEACHER_WEIGHT (default: the command's, 50).
+#   docs/training.md), with TEACHER_WEIGHT (default: the command's, 50), or TEACHER_STATES (the
+#   supervised form, `--teacher-states`) and TEACHER_EPSILON.
 # Runs resume from their own checkpoints, so running again with a larger GENERATIONS continues
 # them.
 set -euo pipefail
@@ -28,6 +29,8 @@ INIT=()
 TEACH=()
 [ -n "${TEACHER:-}" ] && TEACH=(--teacher "$TEACHER")
 [ -n "${TEACHER_WEIGHT:-}" ] && TEACH+=(--teacher-weight "$TEACHER_WEIGHT")
+[ -n "${TEACHER_STATES:-}" ] && TEACH+=(--teacher-states "$TEACHER_STATES")
+[ -n "${TEACHER_EPSILON:-}" ] && TEACH+=(--teacher-epsilon "$TEACHER_EPSILON")
 SETUP=${SETUP:-static100}
 SEEDS=${SEEDS:-1 2 3}
 GENERATIONS=${GENERATIONS:-250}
