@@ -92,7 +92,7 @@ void check_teacher_options(const TrainOptions& o) {
                             std::to_string(*o.teacher_epsilon));
 }
 
-// Training against a teacher (docs/training.md, "Teacher"): its score replaces the training
+// Training against a teacher (docs/training.md, "A teacher"): its score replaces the training
 // environment's; validation keeps the environment's own score.
 void add_teacher(const TrainOptions& o, const env::EnvConfig& env, tpg::TrainerSetup& setup,
                  std::ostream& log) {
@@ -123,8 +123,6 @@ void add_teacher(const TrainOptions& o, const env::EnvConfig& env, tpg::TrainerS
 int run_train(const TrainOptions& o) {
   refuse_output_over_input(o.output, {o.env, o.params, o.ppo_config, o.curve, o.teacher});
   for (const std::string& start : o.init_population) refuse_output_over_input(o.output, {start});
-  if (o.algo == "ppo" && !o.teacher.empty())
-    throw tpgx::ConfigError("--teacher: a teacher shapes TPG training only (--algo tpg)");
   check_teacher_options(o);
   if (o.algo == "ppo") {
     if (mpi_session().size() > 1)
@@ -382,7 +380,8 @@ void register_train_commands(CLI::App& app, Registry& registry) {
   train
       ->add_option("--teacher", t->teacher,
                    "--algo tpg: a PPO model whose policy shapes the training score (distillation "
-                   "on the agent's own episodes; docs/training.md, \"Teacher\")")
+                   "in the agent's flights, or with --teacher-states on the teacher's states; "
+                   "docs/training.md, \"A teacher\")")
       ->check(CLI::ExistingFile);
   train->add_option("--teacher-weight", t->teacher_weight,
                     "points taken off for disagreeing with the teacher on every step (default 50; "

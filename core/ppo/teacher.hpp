@@ -12,7 +12,7 @@
 // good (fwd 0.9 against fwd 1.0 in the open) and near 1 for one it rules out (a slow slide
 // towards a tree it would dodge fast), so the penalty gathers on the few steps that decide an
 // episode. A mean of a penalty, because the bonus forms tried first rewarded the wrong thing on
-// the dynamic forest (docs/training.md, "Teacher"): a mean of a bonus pays an agreeing crash as
+// the dynamic forest (docs/training.md, "A teacher"): a mean of a bonus pays an agreeing crash as
 // well as an agreeing flight, and a sum pays flying the open stretches the teacher's way far
 // more than the dodges. The teacher only shapes the search: validation and every evaluation use the
 // environment's own score.
