@@ -410,14 +410,13 @@ EpisodeTrace trace_from_json(const nlohmann::json& doc, const std::string& origi
     t.root_vertex = parse_vertex(r["root_vertex"]);
   }
   t.observation_size = static_cast<std::uint32_t>(r["observation_size"].integer(1, 65535));
-  if (t.observation_size != static_cast<std::uint32_t>(t.config.observation_size()))
-    r["observation_size"].fail(t.config.previous_scan()
-                                   ? "must equal twice env.n_lidar_beams with previous_scan (" +
-                                         std::to_string(t.config.observation_size()) + ")"
-                                   : std::string("must equal env.") +
-                                         (t.config.is_forest() ? "n_lidar_beams" : "n_beams") +
-                                         " (" + std::to_string(t.config.observation_size()) +
-                                         ")");
+  if (t.observation_size != static_cast<std::uint32_t>(t.config.observation_size())) {
+    const char* expected = t.config.previous_scan() ? "twice env.n_lidar_beams with previous_scan"
+                           : t.config.is_forest()   ? "env.n_lidar_beams"
+                                                    : "env.n_beams";
+    r["observation_size"].fail(std::string("must equal ") + expected + " (" +
+                               std::to_string(t.config.observation_size()) + ")");
+  }
   t.outcome = parse_outcome(r["outcome"]);
   const JsonReader final_state = r["final"];
   static const char* const kFinalKeys[] = {"time", "x", "y", "vx", "vy", nullptr};
