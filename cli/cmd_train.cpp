@@ -268,6 +268,7 @@ int run_train(const TrainOptions& o) {
                           {"programs", r.nb_programs},  {"threads", setup.threads},
                           {"elapsed", elapsed}};
       if (params.doValidation) j["validated"] = r.validated;
+      if (params.actionProfileNiches) j["niche_elites"] = r.niche_elites;
       if (params.evolution == tpg::EvolutionMode::kGegelati14)
         j["uniqueness_give_ups"] = r.uniqueness_give_ups;
       if (session.size() > 1) {

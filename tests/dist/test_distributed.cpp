@@ -53,7 +53,8 @@ testing::CliResult run_mpi(const ScratchDir& dir, int processes, const std::stri
   return r;
 }
 
-// A small run of the study's parameters (a few seconds), in one of the three rule sets.
+// A small run of the study's parameters (a few seconds), in one of the three rule sets, or with
+// tpg-explain's search keys (tournament parents, action-profile niches).
 std::string write_params(const ScratchDir& dir, const std::string& variant) {
   tpg::TrainParams p = testing::small_study_params(40, 2, 300, 200);
   p.archivingProbability = 0.05;
@@ -63,6 +64,10 @@ std::string write_params(const ScratchDir& dir, const std::string& variant) {
     p.doValidation = true;
     p.nbValidationEpisodes = 20;
     p.nbValidatedRootsPerGeneration = 3;
+  }
+  if (variant == "search") {
+    p.parentTournamentSize = 3;
+    p.actionProfileNiches = true;
   }
   const fs::path path = dir / ("params_" + variant + ".json");
   write_file_atomic(path, tpg::train_params_to_json(p).dump());
@@ -78,11 +83,17 @@ std::string train_args(const std::string& params, const fs::path& out, int threa
 
 TEST(Distributed, TheAgentIsByteIdenticalAtAnyProcessAndThreadCount) {
   ScratchDir dir("mpi_identity");
-  for (const std::string variant : {"default", "gegelati", "validation"}) {
+  std::string default_agent;
+  for (const std::string variant : {"default", "gegelati", "validation", "search"}) {
     const std::string params = write_params(dir, variant);
     ASSERT_EQ(run_cli(dir.path(), train_args(params, dir / "alone.json", 1)).code, 0) << variant;
     const std::string alone = testing::read_text(dir / "alone.json");
     ASSERT_FALSE(alone.empty());
+    if (variant == "default") default_agent = alone;
+    // The search keys change the run (else this variant would test nothing new).
+    if (variant == "search") {
+      EXPECT_NE(alone, default_agent);
+    }
     // processes x threads: 1x2 without MPI, then 2x1 and 3x1 (and 4x1 for the default rules).
     ASSERT_EQ(run_cli(dir.path(), train_args(params, dir / "threads.json", 2)).code, 0);
     EXPECT_EQ(testing::read_text(dir / "threads.json"), alone) << variant << " 1x2";
@@ -209,6 +220,12 @@ TEST(ResultCodec, RoundTripsBitForBitAndRefusesDamage) {
   EXPECT_THROW(tpg::decode_result(bytes.substr(0, bytes.size() - 1), 3), std::runtime_error);
   EXPECT_THROW(tpg::decode_result(bytes + "x", 3), std::runtime_error);
   EXPECT_THROW(tpg::decode_result(bytes, 4), std::runtime_error);
+  // With actionProfileNiches a result carries its action counts after the records.
+  r.action_counts = {0, 17, 4000000000u};
+  const std::string counted = tpg::encode_result(r);
+  EXPECT_EQ(tpg::decode_result(counted, 3, 3).action_counts, r.action_counts);
+  EXPECT_THROW(tpg::decode_result(counted, 3), std::runtime_error);
+  EXPECT_THROW(tpg::decode_result(counted, 3, 4), std::runtime_error);
   EXPECT_EQ(tpg::decode_scores(tpg::encode_scores({1.5, -25})), (std::vector<double>{1.5, -25}));
 }
 

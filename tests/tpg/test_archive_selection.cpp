@@ -164,6 +164,37 @@ TEST(Selection, RemovalInBothRuleSets) {
   }
 }
 
+// Spared roots are never removed and not replaced: the count taken stays the same while others
+// are left, and the removal keeps its order among the rest.
+TEST(Selection, RemovalSparesNicheElites) {
+  TrainParams p = testing::params_in(EvolutionMode::kTpgExplain);
+  p.tpg.nbRoots = 8;
+  const Population pop = scored_roots({3, 1, 2, 1, 5, 2});
+  EXPECT_EQ(teams_to_remove(pop, p, {1, 2}), (std::vector<std::uint32_t>{3, 5, 0, 4}));
+  EXPECT_EQ(teams_to_remove(pop, p, {0, 1, 2, 3}), (std::vector<std::uint32_t>{5, 4}));
+  EXPECT_EQ(teams_to_remove(pop, p, {0, 1, 2, 3, 4}), (std::vector<std::uint32_t>{5}));
+}
+
+// A root's niche is its second most used action (ties to the lower id; -1 for a root that used a
+// single action); the elite of a niche is its best score, the first root of equal ones; roots
+// with no counts (not evaluated this generation) have no niche.
+TEST(Selection, NicheElitesByActionProfile) {
+  const Population pop = scored_roots({3, 1, 2, 1, 5, 2, 9});
+  const std::vector<std::uint32_t> roots = {0, 1, 2, 3, 4, 5, 6};
+  const std::vector<std::vector<std::uint32_t>> counts = {
+      {5, 3, 0, 0},  // niche 1, score 3
+      {1, 3, 3, 0},  // niche 2: of equal counts the lower action id is the most used
+      {4, 4, 0, 0},  // niche 1 again (equal counts), score 2: root 0 stays its elite
+      {0, 0, 0, 7},  // niche -1: one action only
+      {3, 5, 0, 0},  // niche 0 (the second most used), score 5
+      {0, 2, 2, 1},  // niche 2, score 2: beats root 1
+      {0, 0, 0, 0},  // not evaluated: no niche, whatever its score
+  };
+  EXPECT_EQ(niche_elites(pop, roots, counts), (std::vector<std::uint32_t>{0, 3, 4, 5}));
+  const Population tied = scored_roots({2, 2});
+  EXPECT_EQ(niche_elites(tied, {0, 1}, {{1, 0}, {1, 0}}), (std::vector<std::uint32_t>{0}));
+}
+
 TEST(Selection, BestRootInBothRuleSets) {
   Population pop = scored_roots({3, 5, 1, 5, 2});
   // Equal best scores: ours takes the first, GEGELATI the last (its result map's last element).

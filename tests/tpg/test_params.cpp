@@ -119,5 +119,25 @@ TEST(Params, EvolutionModeKey) {
   EXPECT_EQ(params_error_of(R"({"mutation": {"prog": {"minConstValue": -1.5}}})"), "");
 }
 
+// parentTournamentSize is tpg-explain's key: written only when it is not 1, refused below 1 and
+// with GEGELATI's rules (which draw parents uniformly).
+TEST(Params, ParentTournamentSizeKey) {
+  const TrainParams study =
+      load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
+  EXPECT_EQ(study.parentTournamentSize, 1);
+  EXPECT_FALSE(train_params_to_json(study).contains("parentTournamentSize"));
+  const TrainParams p = train_params_from_json(nlohmann::json{{"parentTournamentSize", 4}}, "x");
+  EXPECT_EQ(p.parentTournamentSize, 4);
+  const nlohmann::json written = train_params_to_json(p);
+  EXPECT_EQ(written["parentTournamentSize"], 4);
+  EXPECT_EQ(train_params_to_json(train_params_from_json(written, "x")), written);
+  EXPECT_NE(params_error_of(R"({"parentTournamentSize": 0})").find("'parentTournamentSize'"),
+            std::string::npos);
+  EXPECT_NE(params_error_of(R"({"evolution": "gegelati-1.4", "parentTournamentSize": 2})")
+                .find("'parentTournamentSize'"),
+            std::string::npos);
+  EXPECT_EQ(params_error_of(R"({"evolution": "gegelati-1.4", "parentTournamentSize": 1})"), "");
+}
+
 }  // namespace
 }  // namespace tpgx::tpg

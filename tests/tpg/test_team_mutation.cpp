@@ -8,6 +8,7 @@
 
 #include "core/tpg/evolution/gegelati_population.hpp"
 #include "core/tpg/evolution/population.hpp"
+#include "core/tpg/evolution/random_index.hpp"
 #include "core/util/json_config.hpp"
 #include "tests/tpg/evolution_testing.hpp"
 
@@ -233,6 +234,38 @@ TEST(TeamOperators, DestinationChanges) {
     expect_frequencies(where, {0.125, 0.125, 0.125, 0.125, 1 / 6.0, 1 / 6.0, 1 / 6.0},
                        testing::mode_name(mode));
   }
+}
+
+// A parent is the best of parentTournamentSize uniform draws: with n roots of distinct scores,
+// the r-th lowest wins with probability (r/n)^k - ((r-1)/n)^k. Size 1 is the uniform draw every
+// run made before the key existed: the same index from the same stream.
+TEST(Populate, TournamentParents) {
+  Population pop = make_population(4, {2, 2, 2, 2, 2});
+  const double scores[] = {3.0, -1.0, 7.0, 0.5, 2.0};  // ranks (1 = lowest): 4, 1, 5, 2, 3
+  const int rank[] = {4, 1, 5, 2, 3};
+  for (std::size_t t = 0; t < 5; ++t) pop.teams[t] = {pop.teams[t].uid, scores[t], 1};
+  const std::vector<std::uint32_t> parents = all_teams(pop);
+  for (const int k : {1, 3}) {
+    Rng rng(91), uniform(91);
+    std::vector<long> counts(5, 0);
+    for (int i = 0; i < kTeamDraws; ++i) {
+      const std::uint32_t parent = draw_parent(pop, parents, k, rng);
+      if (k == 1) {
+        ASSERT_EQ(parent, parents[uniform_below<std::uint32_t>(uniform, 5)]);
+      }
+      ++counts[parent];
+    }
+    std::vector<double> probs(5);
+    for (std::size_t t = 0; t < 5; ++t)
+      probs[t] = std::pow(rank[t] / 5.0, k) - std::pow((rank[t] - 1) / 5.0, k);
+    expect_frequencies(counts, probs, "tournament of " + std::to_string(k));
+  }
+  // Unevaluated roots tie: the first draw stands, so every root stays equally likely.
+  for (auto& record : pop.teams) record = {record.uid, 0.0, 0};
+  Rng rng(5);
+  std::vector<long> counts(5, 0);
+  for (int i = 0; i < kTeamDraws; ++i) ++counts[draw_parent(pop, parents, 4, rng)];
+  expect_frequencies(counts, std::vector<double>(5, 0.2), "tournament of unevaluated roots");
 }
 
 // populate's target: ours counts root teams; GEGELATI counts actions without incoming edge too.

@@ -85,6 +85,7 @@ void run_sampled_episode(const CompiledAgent& compiled, DecisionState& state,
         out.bids[slot] = scratch;
       }
     }
+    if (!out.action_counts.empty()) ++out.action_counts[d.action_id];
     done = env.step(d.action_id);
   }
   out.score = env.score();

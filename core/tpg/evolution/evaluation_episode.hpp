@@ -23,6 +23,9 @@ struct EpisodeResult {
   // from it.
   std::vector<std::vector<double>> observations;
   std::vector<std::vector<std::pair<std::uint32_t, double>>> bids;
+  // How often the root chose each action (indexed by action id), counted only when the caller
+  // sized it (nb_actions entries; empty: not counted).
+  std::vector<std::uint32_t> action_counts;
   std::size_t record_count() const;
   void forget_records();  // frees them (their records cannot reach the archive any more)
 };

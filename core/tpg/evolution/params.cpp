@@ -68,6 +68,8 @@ TrainParams train_params_from_json(const nlohmann::json& doc, const std::string&
   top.read("nbValidationEpisodes", p.nbValidationEpisodes, 1, 1 << 20);
   top.read("nbValidatedRootsPerGeneration", p.nbValidatedRootsPerGeneration, 1, kBig);
   top.read("nbIterationsPerJob", p.nbIterationsPerJob, 1, kBig);
+  top.read("parentTournamentSize", p.parentTournamentSize, 1, kBig);
+  top.read("actionProfileNiches", p.actionProfileNiches);
   JsonFields mutation = top.object("mutation");
   JsonFields tpg = mutation.object("tpg");
   tpg.read("nbRoots", p.tpg.nbRoots, 1, kBig);
@@ -101,6 +103,14 @@ TrainParams train_params_from_json(const nlohmann::json& doc, const std::string&
     throw ConfigError(origin +
                       ": field 'mutation.tpg.maxInitOutgoingEdges': greater than maxOutgoingEdges");
   check_mutations_terminate(p, origin);
+  if (p.evolution == EvolutionMode::kGegelati14 && p.parentTournamentSize != 1)
+    throw ConfigError(origin +
+                      ": field 'parentTournamentSize': GEGELATI 1.4.0 draws parents uniformly; "
+                      "tournaments need evolution 'tpg-explain'");
+  if (p.evolution == EvolutionMode::kGegelati14 && p.actionProfileNiches)
+    throw ConfigError(origin +
+                      ": field 'actionProfileNiches': GEGELATI 1.4.0 removes the worst roots "
+                      "whatever they do; niches need evolution 'tpg-explain'");
   if (p.evolution == EvolutionMode::kGegelati14) {
     // GEGELATI's constants are int32 drawn in [minConstValue, maxConstValue] (it reads the two
     // keys with asInt).
@@ -154,6 +164,8 @@ nlohmann::json train_params_to_json(const TrainParams& p) {
           {"maxConstValue", p.prog.maxConstValue},
           {"pNewProgram", p.prog.pNewProgram}}}}}};
   if (p.evolution != EvolutionMode::kTpgExplain) j["evolution"] = evolution_mode_name(p.evolution);
+  if (p.parentTournamentSize != 1) j["parentTournamentSize"] = p.parentTournamentSize;
+  if (p.actionProfileNiches) j["actionProfileNiches"] = true;
   if (p.doValidation) {
     j["nbValidationEpisodes"] = p.nbValidationEpisodes;
     j["nbValidatedRootsPerGeneration"] = p.nbValidatedRootsPerGeneration;

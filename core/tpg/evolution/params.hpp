@@ -64,6 +64,14 @@ struct TrainParams {
   int nbValidationEpisodes = 100;          // validation forests every candidate runs
   int nbValidatedRootsPerGeneration = 10;  // best new roots (by training score) validated
   int nbIterationsPerJob = 1;  // accepted for compatibility (AdversarialLearningAgent only)
+  // tpg-explain's key: each child's parent is the best (by mean score) of this many surviving
+  // roots drawn uniformly with replacement. 1, the default, is the uniform draw every earlier
+  // run made (one draw, the same stream), and is not written in params.
+  int parentTournamentSize = 1;
+  // tpg-explain's key: when true, the removal step spares the best root of each action-profile
+  // niche (its two most used actions this generation, selection_rules.hpp). False, the default,
+  // is every earlier run's removal, and is not written in params.
+  bool actionProfileNiches = false;
   TpgMutationParams tpg;
   ProgramMutationParams prog;
 

@@ -311,6 +311,17 @@ void mutate_team(Population& pop, std::uint32_t child,
   }
 }
 
+std::uint32_t draw_parent(const Population& pop, const std::vector<std::uint32_t>& parents,
+                          int tournament_size, Rng& rng) {
+  std::uint32_t best = parents[uniform_below<std::uint32_t>(rng, parents.size())];
+  for (int k = 1; k < tournament_size; ++k) {
+    const std::uint32_t other = parents[uniform_below<std::uint32_t>(rng, parents.size())];
+    // Strictly better only: ties (unevaluated roots included) keep the earlier draw.
+    if (pop.teams[other].score() > pop.teams[best].score()) best = other;
+  }
+  return best;
+}
+
 int populate(Population& pop, const TrainParams& params, const Archive& archive, Rng& rng) {
   if (params.evolution == EvolutionMode::kGegelati14)
     return gegelati_populate(pop, params, archive, rng);
@@ -323,7 +334,7 @@ int populate(Population& pop, const TrainParams& params, const Archive& archive,
   for (int tries = 0;
        nb_roots < static_cast<std::size_t>(params.tpg.nbRoots) && tries < 20 * params.tpg.nbRoots;
        ++tries) {
-    const std::uint32_t parent = parents[uniform_below<std::uint32_t>(rng, parents.size())];
+    const std::uint32_t parent = draw_parent(pop, parents, params.parentTournamentSize, rng);
     Team copy = pop.graph.teams[parent];
     const std::uint32_t child = pop.add_team(std::move(copy));
     mutate_team(pop, child, preexisting, params, archive, rng);

@@ -72,8 +72,13 @@ void mutate_team(Population& pop, std::uint32_t child,
                  const std::vector<std::uint32_t>& preexisting, const TrainParams& params,
                  const Archive& archive, Rng& rng);
 
-// Step 1 of a generation: adds mutated copies of random root teams until there are nbRoots root
-// teams. New and mutated programs are re-mutated until the archive finds them unique.
+// A child's parent among `parents` (root teams): the best by mean score of parentTournamentSize
+// uniform draws (one draw, the uniform choice, by default).
+std::uint32_t draw_parent(const Population& pop, const std::vector<std::uint32_t>& parents,
+                          int tournament_size, Rng& rng);
+
+// Step 1 of a generation: adds mutated copies of root teams (draw_parent) until there are nbRoots
+// root teams. New and mutated programs are re-mutated until the archive finds them unique.
 // With evolution "gegelati-1.4" it follows GEGELATI's populateTPG (gegelati_population.hpp).
 // Returns, with "gegelati-1.4", how many new programs were accepted without the archive finding
 // them unique (the bounded re-mutation gave up; GEGELATI has no bound); 0 with the default rules.

@@ -60,10 +60,12 @@ std::string encode_result(const EpisodeResult& r) {
       w.f64(bid);
     }
   }
+  for (std::uint32_t c : r.action_counts) w.u64(c);
   return w.take();
 }
 
-EpisodeResult decode_result(const std::string& bytes, std::size_t observation_size) {
+EpisodeResult decode_result(const std::string& bytes, std::size_t observation_size,
+                            std::size_t nb_action_counts) {
   Reader in(bytes);
   EpisodeResult r;
   r.score = in.f64();
@@ -80,6 +82,8 @@ EpisodeResult decode_result(const std::string& bytes, std::size_t observation_si
       bid = in.f64();
     }
   }
+  r.action_counts.resize(nb_action_counts);
+  for (std::uint32_t& c : r.action_counts) c = static_cast<std::uint32_t>(in.u64());
   if (!in.done()) throw std::runtime_error("a job result has trailing bytes");
   return r;
 }

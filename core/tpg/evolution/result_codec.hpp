@@ -11,8 +11,10 @@
 namespace tpgx::tpg {
 
 std::string encode_result(const EpisodeResult& result);
-// Throws std::runtime_error for bytes that are not a whole result of `observation_size` values.
-EpisodeResult decode_result(const std::string& bytes, std::size_t observation_size);
+// Throws std::runtime_error for bytes that are not a whole result of `observation_size` values
+// (and, after them, `nb_action_counts` action counts: 0 unless the run counts actions).
+EpisodeResult decode_result(const std::string& bytes, std::size_t observation_size,
+                            std::size_t nb_action_counts = 0);
 
 std::string encode_scores(const std::vector<double>& scores);
 std::vector<double> decode_scores(const std::string& bytes);

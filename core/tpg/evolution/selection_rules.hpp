@@ -15,7 +15,19 @@ namespace tpgx::tpg {
 // The floor(ratioDeletedRoots * nbRoots) root teams with the lowest scores, ties in root order
 // (oldest first); action vertices are never removed nor counted. The default rules keep at least
 // one root team; GEGELATI's may remove them all (its next populate then re-creates the graph).
-std::vector<std::uint32_t> teams_to_remove(const Population& pop, const TrainParams& params);
+// Roots in `spared` are never taken (nor replaced by others: fewer may go).
+std::vector<std::uint32_t> teams_to_remove(const Population& pop, const TrainParams& params,
+                                           const std::vector<std::uint32_t>& spared = {});
+
+// actionProfileNiches: a root's niche is the action it chose second most often this generation
+// (ties to the lower action id; -1 when it chose one action only): for a root that mostly flies
+// forward, how it dodges. A pair of the two most used actions was tried first: with 40 actions
+// nearly every root had a niche of its own, so nothing was selected. Given each evaluated
+// root's action counts, returns the best-scoring root of every niche (ties: the first in
+// `roots` order), sorted by team index.
+std::vector<std::uint32_t> niche_elites(
+    const Population& pop, const std::vector<std::uint32_t>& roots,
+    const std::vector<std::vector<std::uint32_t>>& action_counts);
 
 // The evaluated root with the highest score. Default rules: root teams only, the first of equal
 // scores. GEGELATI: actions without incoming edge too, and the last of equal scores in its root

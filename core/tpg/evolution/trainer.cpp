@@ -36,6 +36,23 @@ struct Job {
   int iteration;
 };
 
+// actionProfileNiches: the best root team of each niche, from every root team's action counts
+// over this generation's episodes (summed in job order).
+std::vector<std::uint32_t> niche_elites_of(const Population& pop, const std::vector<Job>& jobs,
+                                           const std::vector<EpisodeResult>& results) {
+  const std::vector<std::uint32_t> roots = pop.root_teams();
+  std::vector<std::size_t> slot(pop.graph.teams.size(), 0);
+  for (std::size_t i = 0; i < roots.size(); ++i) slot[roots[i]] = i;
+  std::vector<std::vector<std::uint32_t>> counts(
+      roots.size(), std::vector<std::uint32_t>(pop.graph.actions.size(), 0));
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    if (!jobs[j].root.is_team()) continue;
+    std::vector<std::uint32_t>& sum = counts[slot[jobs[j].root.index]];
+    for (std::size_t a = 0; a < sum.size(); ++a) sum[a] += results[j].action_counts[a];
+  }
+  return niche_elites(pop, roots, counts);
+}
+
 // The jobs this process runs (all of them when it is alone).
 bool runs_here(const JobDistribution* distribution, std::size_t job) {
   return !distribution || distribution->owner(job) == distribution->rank();
@@ -183,6 +200,8 @@ void Trainer::evaluate(GenerationReport& report) {
   }
   const CompiledAgent compiled = compile_agent(population_.graph);
   std::vector<EpisodeResult> results(jobs.size());
+  const std::size_t nb_counts = p.actionProfileNiches ? population_.graph.actions.size() : 0;
+  for (EpisodeResult& r : results) r.action_counts.assign(nb_counts, 0);
   const bool archiving = p.archiveSize > 0 && p.archivingProbability > 0 && !jobs.empty();
   const std::size_t reservoir =
       archiving ? (static_cast<std::size_t>(p.archiveSize) + jobs.size() - 1) / jobs.size() : 0;
@@ -232,7 +251,8 @@ void Trainer::evaluate(GenerationReport& report) {
     for (std::size_t j = 0; j < jobs.size(); ++j) {
       report.exchanged_bytes += shared[j].size();
       if (!runs_here(d, j))
-        results[j] = decode_result(shared[j], static_cast<std::size_t>(compiled.observation_size));
+        results[j] = decode_result(shared[j], static_cast<std::size_t>(compiled.observation_size),
+                                   nb_counts);
     }
   }
 
@@ -252,6 +272,10 @@ void Trainer::evaluate(GenerationReport& report) {
     }
   }
   archive_.add(observations, records);
+  if (p.actionProfileNiches) {
+    spared_ = niche_elites_of(population_, jobs, results);
+    report.niche_elites = static_cast<int>(spared_.size());
+  }
   double sum = 0, best = -1e300, worst = 1e300;
   int counted = 0;
   for (const auto& [root, record] : roots) {
@@ -267,7 +291,10 @@ void Trainer::evaluate(GenerationReport& report) {
   report.mean_score = counted ? sum / counted : 0;
 }
 
-void Trainer::decimate() { population_.remove_teams(teams_to_remove(population_, setup_.params)); }
+void Trainer::decimate() {
+  population_.remove_teams(teams_to_remove(population_, setup_.params, spared_));
+  spared_.clear();
+}
 
 double Trainer::best_score() const {
   return setup_.params.doValidation ? validated_best_score_ : best_score_;

@@ -32,6 +32,7 @@ struct GenerationReport {
   double best_ever = 0;  // the kept best root's score (its validation score with doValidation)
   int validated = 0;     // roots run on the validation forests this generation (doValidation)
   int uniqueness_give_ups = 0;  // "gegelati-1.4": new programs accepted without being unique
+  int niche_elites = 0;         // actionProfileNiches: roots the removal spared this generation
   std::uint64_t env_steps = 0;  // environment steps this generation
   double seconds = 0;           // wall time of this generation
   int nb_roots = 0, nb_teams = 0, nb_programs = 0;  // roots: "gegelati-1.4" counts actions too
@@ -126,6 +127,9 @@ class Trainer {
   double best_score_ = -1e300;
   int best_generation_ = -1;
   nlohmann::json initial_population_;  // null, or where start_from_population took it from
+  // actionProfileNiches: the roots the removal spares (niche_elites); set by evaluate, used once
+  // by decimate.
+  std::vector<std::uint32_t> spared_;  // team indices
 
   // doValidation state. A team never changes after it is made, so its validation score is
   // computed once (kept while the team lives). The kept root's policy is copied when chosen: the
