@@ -91,6 +91,32 @@ TEST(Params, ValidationKeysOnlyWithDoValidation) {
   EXPECT_EQ(doubled.tpg.nbRoots, 576);
   doubled.tpg.nbRoots = p.tpg.nbRoots;
   EXPECT_EQ(train_params_to_json(doubled), written);
+  // The bundled dynamic agent's setting since issue 22 and the rows' variants: one change each.
+  const auto one_change = [&](const char* file, auto&& undo) {
+    TrainParams v = load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/" + file);
+    EXPECT_NE(train_params_to_json(v), written) << file;
+    undo(v);
+    EXPECT_EQ(train_params_to_json(v), written) << file;
+  };
+  one_change("study_best_validation_1152_roots.json", [&](TrainParams& v) {
+    EXPECT_EQ(v.tpg.nbRoots, 1152);
+    v.tpg.nbRoots = p.tpg.nbRoots;
+  });
+  one_change("study_best_validation_576_roots_tournament4.json", [&](TrainParams& v) {
+    EXPECT_EQ(v.parentTournamentSize, 4);
+    v.parentTournamentSize = 1;
+    v.tpg.nbRoots = p.tpg.nbRoots;
+  });
+  one_change("study_best_validation_576_roots_niches.json", [&](TrainParams& v) {
+    EXPECT_TRUE(v.actionProfileNiches);
+    v.actionProfileNiches = false;
+    v.tpg.nbRoots = p.tpg.nbRoots;
+  });
+  one_change("study_best_validation_576_roots_edges10.json", [&](TrainParams& v) {
+    EXPECT_EQ(v.tpg.maxOutgoingEdges, 10);
+    v.tpg.maxOutgoingEdges = 5;
+    v.tpg.nbRoots = p.tpg.nbRoots;
+  });
 }
 
 // "evolution" picks the rule set; the default is not written, so every other run's parameters
