@@ -69,8 +69,8 @@ struct TrainParams {
   // run made (one draw, the same stream), and is not written in params.
   int parentTournamentSize = 1;
   // tpg-explain's key: when true, the removal step spares the best root of each action-profile
-  // niche (its two most used actions this generation, selection_rules.hpp). False, the default,
-  // is every earlier run's removal, and is not written in params.
+  // niche (its second most used action this generation, selection_rules.hpp). False, the
+  // default, is every earlier run's removal, and is not written in params.
   bool actionProfileNiches = false;
   TpgMutationParams tpg;
   ProgramMutationParams prog;

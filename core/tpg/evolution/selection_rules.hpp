@@ -15,7 +15,8 @@ namespace tpgx::tpg {
 // The floor(ratioDeletedRoots * nbRoots) root teams with the lowest scores, ties in root order
 // (oldest first); action vertices are never removed nor counted. The default rules keep at least
 // one root team; GEGELATI's may remove them all (its next populate then re-creates the graph).
-// Roots in `spared` are never taken (nor replaced by others: fewer may go).
+// Roots in `spared` are never taken: the count comes from the other roots (all of them, and no
+// more, when they are fewer).
 std::vector<std::uint32_t> teams_to_remove(const Population& pop, const TrainParams& params,
                                            const std::vector<std::uint32_t>& spared = {});
 
