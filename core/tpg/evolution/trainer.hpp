@@ -32,7 +32,7 @@ struct GenerationReport {
   double best_ever = 0;  // the kept best root's score (its validation score with doValidation)
   int validated = 0;     // roots run on the validation forests this generation (doValidation)
   int uniqueness_give_ups = 0;  // "gegelati-1.4": new programs accepted without being unique
-  int niche_elites = 0;         // actionProfileNiches: roots the removal spared this generation
+  int niche_elites = 0;         // actionProfileNiches: roots the removal protected (niche elites)
   std::uint64_t env_steps = 0;  // environment steps this generation
   double seconds = 0;           // wall time of this generation
   int nb_roots = 0, nb_teams = 0, nb_programs = 0;  // roots: "gegelati-1.4" counts actions too
