@@ -75,9 +75,11 @@ render::ImportanceChartInput importance_from_stats(const std::string& path) {
   const JsonReader beams = m["beams"];
   const std::size_t n = beams.array_size(static_cast<std::size_t>(env.observation_size()));
   const explain::InputNames names =
-      explain::lidar_input_names(static_cast<std::size_t>(env.n_lidar_beams), env.previous_scan);
+      explain::lidar_input_names(static_cast<std::size_t>(env.n_lidar_beams), env.previous_scan,
+                                 static_cast<std::size_t>(env.lidar_sector_minima));
   render::ImportanceChartInput in;
-  in.polar = !env.previous_scan;  // a rose shows one scan; two are drawn as bars
+  // A rose shows one scan; more inputs (two scans, sector minima) are drawn as bars.
+  in.polar = env.observation_size() == env.n_lidar_beams;
   in.decisions = m["decisions"].uint64();
   in.title = "Beam importance over " + std::to_string(in.decisions) + " decisions";
   for (std::size_t b = 0; b < n; ++b) {

@@ -13,7 +13,7 @@ std::string InputNames::label(std::size_t input) const {
   return name(input) + " (" + directions[input] + ")";
 }
 
-InputNames lidar_input_names(std::size_t beams, bool previous_scan) {
+InputNames lidar_input_names(std::size_t beams, bool previous_scan, std::size_t sector_minima) {
   static const char* const kCompass[] = {"right", "fwd-right", "fwd",  "fwd-left",
                                          "left",  "back-left", "back", "back-right"};
   InputNames names;
@@ -26,6 +26,14 @@ InputNames lidar_input_names(std::size_t beams, bool previous_scan) {
   if (previous_scan)
     for (std::size_t i = 0; i < beams; ++i)
       names.directions.push_back(names.directions[i] + ", previous scan");
+  // A sector is named by the beams it takes the minimum of and the direction of its middle.
+  const std::size_t width = sector_minima > 0 ? beams / sector_minima : 0;
+  for (std::size_t k = 0; k < sector_minima; ++k) {
+    const std::size_t first = k * width, last = first + width - 1;
+    const std::size_t middle = (16 * first + 8 * (width - 1) + beams) / (2 * beams) % 8;
+    names.directions.push_back("min of b" + std::to_string(first) + "..b" + std::to_string(last) +
+                               ", " + kCompass[middle]);
+  }
   return names;
 }
 
@@ -41,7 +49,8 @@ InputNames corridor_input_names(std::size_t beams) {
 
 InputNames env_input_names(const env::EnvConfig& config) {
   const auto n = static_cast<std::size_t>(config.scan_size());
-  return config.is_forest() ? lidar_input_names(n, config.previous_scan())
+  return config.is_forest() ? lidar_input_names(n, config.previous_scan(),
+                                                static_cast<std::size_t>(config.sector_minima()))
                             : corridor_input_names(n);
 }
 

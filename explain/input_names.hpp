@@ -25,7 +25,10 @@ struct InputNames {
 // "left", "back-left", "back", "back-right".
 // With `previous_scan` (ForestConfig::previous_scan) inputs beams..2 beams - 1 are the previous
 // scan's beams 0..beams - 1: "b90 (fwd, previous scan)" for beam 18 of 72.
-InputNames lidar_input_names(std::size_t beams, bool previous_scan = false);
+// With `sector_minima` N (ForestConfig::lidar_sector_minima) the N inputs after the scans are
+// the minima of beams [k n / N, (k + 1) n / N): "b72 (min of b0..b5, right)" for 12 of 72.
+InputNames lidar_input_names(std::size_t beams, bool previous_scan = false,
+                             std::size_t sector_minima = 0);
 // The corridor's beams: beam i points 180 i / (n - 1) degrees counter-clockwise from +x, from
 // "right" through "fwd" to "left" (the nearest of five).
 InputNames corridor_input_names(std::size_t beams);

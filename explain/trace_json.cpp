@@ -411,10 +411,8 @@ EpisodeTrace trace_from_json(const nlohmann::json& doc, const std::string& origi
   }
   t.observation_size = static_cast<std::uint32_t>(r["observation_size"].integer(1, 65535));
   if (t.observation_size != static_cast<std::uint32_t>(t.config.observation_size())) {
-    const char* expected = t.config.previous_scan() ? "twice env.n_lidar_beams with previous_scan"
-                           : t.config.is_forest()   ? "env.n_lidar_beams"
-                                                    : "env.n_beams";
-    r["observation_size"].fail(std::string("must equal ") + expected + " (" +
+    r["observation_size"].fail("must equal the environment's " +
+                               t.config.observation_description() + " (" +
                                std::to_string(t.config.observation_size()) + ")");
   }
   t.outcome = parse_outcome(r["outcome"]);

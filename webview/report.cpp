@@ -253,10 +253,12 @@ ReportFiles build_report(const tpg::Agent& agent, const env::EnvConfig& config,
   if (episode_only)
     add_importance(
         explain::importance_of(trace.observation_size, parts.explanations, trace.steps.size()),
-        names, !config.previous_scan(), "the decisions of this episode", parts, out);
+        names, config.observation_size() == config.scan_size(), "the decisions of this episode",
+        parts, out);
   else
     add_importance(
-        explain::collect_importance(agent, config, seeds, o.root), names, !config.previous_scan(),
+        explain::collect_importance(agent, config, seeds, o.root), names,
+        config.observation_size() == config.scan_size(),
         "the decisions of seeds " + std::to_string(seeds.first) + ".." + std::to_string(seeds.last),
         parts, out);
   std::optional<PpoPart> ppo;

@@ -301,8 +301,10 @@ ojson report_data(const ReportParts& p) {
   j["lidar"] = t.has_environment ? ojson{{"beams", t.config.scan_size()},
                                          {"range", exact(t.config.reading_range())}}
                                  : ojson(nullptr);
-  // With previous_scan the agent reads two scans: "inputs" (written only then) counts them.
-  if (t.has_environment && t.config.previous_scan()) j["lidar"]["inputs"] = t.observation_size;
+  // With previous_scan or sector minima the agent reads more than the scan: "inputs" (written
+  // only then) counts what it reads.
+  if (t.has_environment && t.config.observation_size() != t.config.scan_size())
+    j["lidar"]["inputs"] = t.observation_size;
   // What to draw: the forest's beams cover a full turn (no field, so its data stay as they
   // were); the corridor's a half fan from right to left (docs/corridor-format.md).
   if (t.has_environment && t.config.corridor()) j["lidar"]["fan_degrees"] = 180;

@@ -42,12 +42,21 @@ bool EnvConfig::previous_scan() const {
   return f && f->previous_scan;
 }
 
+int EnvConfig::sector_minima() const {
+  const forest::ForestConfig* f = forest();
+  return f ? f->lidar_sector_minima : 0;
+}
+
 std::string EnvConfig::observation_description() const {
   const std::string beams = std::to_string(scan_size());
   if (!is_forest()) return beams + " beams (n_beams)";
-  if (!previous_scan()) return beams + " LiDAR beams (n_lidar_beams)";
-  return std::to_string(observation_size()) + " inputs (" + beams +
-         " LiDAR beams (n_lidar_beams) and the previous scan's)";
+  if (observation_size() == scan_size()) return beams + " LiDAR beams (n_lidar_beams)";
+  std::string out =
+      std::to_string(observation_size()) + " inputs (" + beams + " LiDAR beams (n_lidar_beams)";
+  if (previous_scan()) out += " and the previous scan's";
+  if (sector_minima() > 0)
+    out += " and " + std::to_string(sector_minima()) + " sector minima (lidar_sector_minima)";
+  return out + ")";
 }
 
 int EnvConfig::nb_actions() const {

@@ -36,10 +36,13 @@ class EnvConfig {
   // The forest's config; throws tpgx::ConfigError saying that `what` needs a drone forest.
   const forest::ForestConfig& require_forest(const std::string& what) const;
 
-  int observation_size() const;  // values an agent reads: scan_size(), twice with previous_scan()
-  int scan_size() const;         // readings of one scan: LiDAR beams, corridor beams
+  // Values an agent reads: scan_size(), twice with previous_scan(), plus sector_minima().
+  int observation_size() const;
+  int scan_size() const;  // readings of one scan: LiDAR beams, corridor beams
   // The forest's previous_scan (the observation holds two scans); false for the corridor.
   bool previous_scan() const;
+  // The forest's lidar_sector_minima (inputs after the scans); 0 for the corridor.
+  int sector_minima() const;
   // What observation_size() counts, for messages: "72 LiDAR beams (n_lidar_beams)",
   // "144 inputs (72 LiDAR beams (n_lidar_beams) and the previous scan's)", "5 beams (n_beams)".
   std::string observation_description() const;

@@ -62,6 +62,7 @@ ForestConfig forest_config_from_json(const nlohmann::json& json, const std::stri
   else if (score != "study")
     f.fail("tpg_score", "expected \"study\" or \"progress\", got \"" + score + "\"");
   f.read("previous_scan", c.previous_scan);
+  f.read("lidar_sector_minima", c.lidar_sector_minima, 0, 36000);
   f.reject_unknown();
 
   // The UAV starts at the origin: it must start inside the area, below the goal line.
@@ -73,6 +74,10 @@ ForestConfig forest_config_from_json(const nlohmann::json& json, const std::stri
     f.fail("y_lim.max", "the goal line y_lim.max - 2 must be above the start y = 0");
   if (!(c.y_static_limit > c.y_lim.min && c.y_static_limit <= c.y_lim.max)) {
     f.fail("y_static_limit", "must lie in (y_lim.min, y_lim.max]");
+  }
+  if (c.lidar_sector_minima > 0 && c.n_lidar_beams % c.lidar_sector_minima != 0) {
+    f.fail("lidar_sector_minima", "must divide n_lidar_beams (" + std::to_string(c.n_lidar_beams) +
+                                      ") so that every sector holds as many beams");
   }
   if (c.nb_actions % c.nb_directions != 0) {
     f.fail("nb_actions",
@@ -126,6 +131,7 @@ nlohmann::json forest_config_to_json(const ForestConfig& c) {
   // Written only when not the study's, so configs and provenance made before it read the same.
   if (c.tpg_score == TpgScore::kProgress) j["tpg_score"] = "progress";
   if (c.previous_scan) j["previous_scan"] = true;
+  if (c.lidar_sector_minima > 0) j["lidar_sector_minima"] = c.lidar_sector_minima;
   return j;
 }
 

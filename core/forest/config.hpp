@@ -36,18 +36,25 @@ struct ForestConfig {
   double max_acceleration = 0.6;                 // m/s^2, UAV, per axis
   double drone_width = 0.2, drone_height = 0.4;  // m, body along x and y
   int nb_actions = 40, nb_directions = 4;
-  double max_tree_speed = 1;  // m/s, moving trees' speed bound (our own field)
-  int max_steps = 1200;       // truncation (our own field)
+  double max_tree_speed = 1;              // m/s, moving trees' speed bound (our own field)
+  int max_steps = 1200;                   // truncation (our own field)
   TpgScore tpg_score = TpgScore::kStudy;  // training score of TPG episodes (our own field)
   // Agents observe the scan before the current one too (our own field): one scan cannot show
   // how trees move. The observation is then [current scan, previous scan], 2 n_lidar_beams
   // values; at an episode's first step the previous scan repeats the first.
   bool previous_scan = false;
+  // Sector minima (our own field): 0, or N dividing n_lidar_beams, the number of inputs appended
+  // after the scan(s): input k of them is the smallest distance of beams [k n/N, (k+1) n/N) of
+  // the current scan, so that one operand reads "how close is the nearest tree in this sector".
+  // Derived from the same scan: no information an agent could not compute from the beams.
+  int lidar_sector_minima = 0;
 
   double goal_y() const { return y_lim.max - 2; }
   bool is_dynamic() const { return y_static_limit < y_lim.max; }
-  // Values an agent observes per step: the scan, and the previous scan with previous_scan.
-  int observation_size() const { return previous_scan ? 2 * n_lidar_beams : n_lidar_beams; }
+  // Values an agent observes per step: the scan, the previous scan with previous_scan, then the
+  // lidar_sector_minima sector minima.
+  int scans_size() const { return previous_scan ? 2 * n_lidar_beams : n_lidar_beams; }
+  int observation_size() const { return scans_size() + lidar_sector_minima; }
   bool operator==(const ForestConfig&) const = default;
 };
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/forest/collision.hpp"
+#include "core/forest/lidar_sectors.hpp"
 
 namespace tpgx::forest {
 namespace {
@@ -49,6 +50,13 @@ void ForestEnv::reset(std::uint64_t seed) {
   if (config_.previous_scan) keep_as_previous_scan();  // no scan before the first: repeat it
 }
 
+void ForestEnv::write_sectors() {
+  const int n = config_.n_lidar_beams, sectors = config_.lidar_sector_minima;
+  const int at = config_.scans_size();
+  write_sector_minima(distances_.data(), n, sectors, distances_.data() + at);
+  write_sector_minima(observation_.data(), n, sectors, observation_.data() + at);
+}
+
 void ForestEnv::keep_as_previous_scan() {
   const int n = config_.n_lidar_beams;
   std::copy_n(distances_.data(), n, distances_.data() + n);
@@ -59,6 +67,7 @@ void ForestEnv::scan() {
   lidar_.scan(trees_, uav_.x, uav_.y, distances_.data());
   const int n = lidar_.beams();
   for (int i = 0; i < n; ++i) observation_[i] = distances_[i] / config_.lidar_range;
+  if (config_.lidar_sector_minima > 0) write_sectors();
 }
 
 Outcome ForestEnv::step(int action) {

@@ -37,7 +37,8 @@ class ForestEnv {
   Outcome step(int action);
 
   // config().observation_size() values: the scan (distance / range, [0, 1]), then the
-  // previous-scan block when config().previous_scan asks for one.
+  // previous-scan block when config().previous_scan asks for one, then the sector minima of the
+  // current scan when config().lidar_sector_minima asks for them.
   const double* observation() const { return observation_.data(); }
   const double* lidar_distances() const { return distances_.data(); }  // the same in metres
   double x() const { return uav_.x; }
@@ -62,6 +63,7 @@ class ForestEnv {
  private:
   void scan();
   void keep_as_previous_scan();  // copies the current scan into the previous-scan block
+  void write_sectors();          // the current scan's sector minima, after the scan(s)
 
   ForestConfig config_;
   Lidar lidar_;

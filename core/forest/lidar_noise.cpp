@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/forest/lidar_sectors.hpp"
 #include "core/util/json_config.hpp"
 
 namespace tpgx::forest {
@@ -21,12 +22,14 @@ void validate_lidar_noise(const LidarNoise& noise, const std::string& sigma_name
     throw ConfigError(dropout_name + ": the dropout probability must be in [0, 1]");
 }
 
-NoisyLidar::NoisyLidar(const LidarNoise& noise, int beams, double range, bool previous_scan)
+NoisyLidar::NoisyLidar(const LidarNoise& noise, int beams, double range, bool previous_scan,
+                       int sector_minima)
     : noise_(noise),
       beams_(beams),
       range_(range),
       previous_scan_(previous_scan),
-      observation_(static_cast<std::size_t>(previous_scan ? 2 * beams : beams)) {}
+      sector_minima_(sector_minima),
+      observation_(static_cast<std::size_t>((previous_scan ? 2 * beams : beams) + sector_minima)) {}
 
 void NoisyLidar::reset(std::uint64_t seed) {
   rng_.reseed(hash_seq({kNoiseStream, noise_.seed, seed}));
@@ -63,6 +66,9 @@ const double* NoisyLidar::observe(const double* distances) {
     observation_[i] = dropped ? 1.0 : d / range_;
   }
   if (previous_scan_ && first_scan_) std::copy_n(observation_.data(), n, previous);
+  if (sector_minima_ > 0)
+    write_sector_minima(observation_.data(), beams_, sector_minima_,
+                        observation_.data() + (previous_scan_ ? 2 * n : n));
   first_scan_ = false;
   return observation_.data();
 }

@@ -31,11 +31,14 @@ class NoisyLidar {
  public:
   // `previous_scan`: the observation also holds the previous noisy scan after the current one
   // (ForestConfig::previous_scan), the first one repeated at an episode's first step.
-  NoisyLidar(const LidarNoise& noise, int beams, double range, bool previous_scan = false);
+  // `sector_minima`: then the minima of the noisy scan's sectors
+  // (ForestConfig::lidar_sector_minima).
+  NoisyLidar(const LidarNoise& noise, int beams, double range, bool previous_scan = false,
+             int sector_minima = 0);
   // Starts the stream of the episode of forest `seed`.
   void reset(std::uint64_t seed);
   // The noisy observation (distance / range, in [0, 1]) of the true distances (metres, `beams`
-  // values; with previous_scan, the previous noisy scan follows).
+  // values; with previous_scan, the previous noisy scan follows, then the sector minima).
   const double* observe(const double* distances);
 
  private:
@@ -45,6 +48,7 @@ class NoisyLidar {
   int beams_;
   double range_;
   bool previous_scan_;
+  int sector_minima_;
   bool first_scan_ = true;  // of the episode
   Rng rng_;
   bool has_spare_ = false;

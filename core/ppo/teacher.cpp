@@ -38,8 +38,9 @@ void TeacherNetwork::disagreements(const double* observation, double* out) {
 void check_teacher_fits(const env::EnvConfig& env, const PpoModel& teacher,
                         const std::string& origin) {
   const int inputs = teacher.policy.inputs();
-  const bool reads_current_scan =
-      inputs == env.observation_size() || (env.previous_scan() && inputs == env.scan_size());
+  // The current scan comes first whatever else the observation holds (previous scan, sector
+  // minima): a one-scan teacher reads it.
+  const bool reads_current_scan = inputs == env.observation_size() || inputs == env.scan_size();
   if (!reads_current_scan || teacher.policy.outputs() != env.nb_actions())
     throw ConfigError(origin + ": the teacher reads " + std::to_string(inputs) +
                       " values and chooses among " + std::to_string(teacher.policy.outputs()) +

@@ -44,8 +44,9 @@ class TeacherNetwork {
 };
 
 // Throws tpgx::ConfigError naming `origin` unless the teacher reads env.observation_size()
-// values, or env.scan_size() when the environment adds the previous scan (the teacher then reads
-// the current scan, the observation's first values), and chooses among env.nb_actions() actions.
+// values, or env.scan_size() when the environment adds the previous scan or sector minima (the
+// teacher then reads the current scan, the observation's first values), and chooses among
+// env.nb_actions() actions.
 void check_teacher_fits(const env::EnvConfig& env, const PpoModel& teacher,
                         const std::string& origin);
 
@@ -55,9 +56,9 @@ struct TeacherSetup {
 
 // Learning environments of `env`'s kind whose score subtracts the teacher's disagreement. The model
 // must read env.observation_size() values, or env.scan_size() when the environment adds the
-// previous scan (the teacher then sees the current scan), and choose among env.nb_actions()
-// actions; throws tpgx::ConfigError naming `origin` otherwise, or for a weight that is not
-// finite and > 0.
+// previous scan or sector minima (the teacher then sees the current scan), and choose among
+// env.nb_actions() actions; throws tpgx::ConfigError naming `origin` otherwise, or for a weight
+// that is not finite and > 0.
 tpg::EnvironmentFactory teacher_environment_factory(const env::EnvConfig& env,
                                                     const PpoModel& teacher,
                                                     const TeacherSetup& setup,

@@ -48,8 +48,8 @@ EvalSummary evaluate(const env::EnvConfig& config, std::uint64_t first, std::uin
     pool.parallel_for(s.episodes.size(), [&](int) {
       return [&, episode = make_episode<Episode>(config), policy = make_policy(),
               noisy = forest::NoisyLidar(noise, config.scan_size(), config.reading_range(),
-                                         config.previous_scan())](
-                 std::size_t i) mutable {
+                                         config.previous_scan(),
+                                         config.sector_minima())](std::size_t i) mutable {
         s.episodes[i] = run_episode(episode, first + i, policy, noise.active() ? &noisy : nullptr);
       };
     });

@@ -182,5 +182,23 @@ TEST(EnvSeam, PreviousScanDoublesTheObservationNotTheScan) {
   EXPECT_FALSE(EnvConfig(corridor::CorridorConfig{}).previous_scan());
 }
 
+// Sector minima add inputs after the scans, not readings to the scan.
+TEST(EnvSeam, SectorMinimaAddInputsNotBeams) {
+  forest::ForestConfig f;
+  f.lidar_sector_minima = 12;
+  EXPECT_EQ(EnvConfig(f).sector_minima(), 12);
+  EXPECT_EQ(EnvConfig(f).observation_size(), 84);
+  EXPECT_EQ(EnvConfig(f).scan_size(), 72);
+  EXPECT_EQ(
+      EnvConfig(f).observation_description(),
+      "84 inputs (72 LiDAR beams (n_lidar_beams) and 12 sector minima (lidar_sector_minima))");
+  f.previous_scan = true;
+  EXPECT_EQ(EnvConfig(f).observation_size(), 156);
+  EXPECT_EQ(EnvConfig(f).observation_description(),
+            "156 inputs (72 LiDAR beams (n_lidar_beams) and the previous scan's and 12 sector "
+            "minima (lidar_sector_minima))");
+  EXPECT_EQ(EnvConfig(corridor::CorridorConfig{}).sector_minima(), 0);
+}
+
 }  // namespace
 }  // namespace tpgx::env

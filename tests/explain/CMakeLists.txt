@@ -2,7 +2,7 @@
 # test_explain_long carries the label "long".
 tpgx_add_test(test_explain
   SOURCES test_trace.cpp test_attribution.cpp test_stats.cpp test_formula.cpp
-          test_ppo_attribution.cpp test_stats_file.cpp
+          test_ppo_attribution.cpp test_stats_file.cpp test_input_names.cpp
   LIBS tpgx_explain)
 # Explanations that reach the outcome: counterfactual rollouts and certified radii.
 tpgx_add_test(test_whatif SOURCES test_whatif.cpp test_robustness.cpp LIBS tpgx_explain)

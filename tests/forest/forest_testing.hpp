@@ -17,6 +17,8 @@ inline std::filesystem::path example_env(const char* name) {
 }
 
 inline ForestConfig static50() { return ForestConfig{}; }
+// Actions that weave (fwd, then left and right), so scans change from step to step.
+inline int weave(int k) { return k % 9 < 5 ? 9 : (k % 2 ? 19 : 35); }
 inline ForestConfig static100() {
   ForestConfig c;
   c.n_trees = 100;

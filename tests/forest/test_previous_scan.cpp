@@ -21,8 +21,7 @@ ForestConfig with_previous_scan(ForestConfig c) {
   return c;
 }
 
-// Actions that weave, so scans change from step to step.
-int weave(int k) { return k % 9 < 5 ? 9 : (k % 2 ? 19 : 35); }
+using forest_test::weave;
 
 TEST(PreviousScan, ObservationIsTheScanThenTheScanBefore) {
   const ForestConfig plain = forest_test::dynamic();

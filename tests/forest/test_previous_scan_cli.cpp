@@ -4,40 +4,21 @@
 // decisions), report and codegen --verify-episodes; the agent is refused in the plain forest.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
-#include "tests/common/cli.hpp"
-#include "tests/common/trained_agent_suite.hpp"
+#include "tests/forest/example_env_agent_suite.hpp"
 
 namespace tpgx {
 namespace {
 
 using testing::CliResult;
 
-// An example environment config, as one shell word.
-std::string env_file(const std::string& name) {
-  const std::filesystem::path file = std::filesystem::path(TPGX_SOURCE_DIR) / "examples" / "envs";
-  return testing::shell_word((file / name).string());
-}
-
-
-class PreviousScanCli : public testing::TrainedAgentSuite<PreviousScanCli> {
- protected:
-  static void SetUpTestSuite() {
-    // A couple of seconds: 12 generations of 60 roots, episodes of at most 300 steps.
-    train_once("previous_scan_cli", testing::small_run_params(12, 60, 300, 3),
-               "--env " + env() + " --seed 4 --threads 2");
-  }
-  static std::string env() { return env_file("dynamic_previous_scan.json"); }
-  static nlohmann::json eval_json(const std::string& agent, const std::string& extra = "") {
-    const CliResult r = cli("eval " + path(agent) + " --env " + env() + " --seeds 0..9 --json" +
-                            extra);
-    EXPECT_EQ(r.code, 0) << r.err;
-    return r.code == 0 ? json_of(r) : nlohmann::json();
-  }
+class PreviousScanCli : public testing::ExampleEnvAgentSuite<PreviousScanCli> {
+ public:
+  static constexpr const char* kEnvFile = "dynamic_previous_scan.json";
+  static constexpr const char* kScratch = "previous_scan_cli";
 };
 
 TEST_F(PreviousScanCli, TrainsAnAgentOfTwiceTheBeams) {
@@ -78,33 +59,10 @@ TEST_F(PreviousScanCli, TracesVerifiesAndExplains) {
 }
 
 TEST_F(PreviousScanCli, StatsPruneReportAndCodegen) {
-  ASSERT_EQ(trained_.code, 0) << trained_.err;
-  const CliResult stats =
-      cli("stats " + path("agent.json") + " --env " + env() + " --seeds 0..4 --json");
-  ASSERT_EQ(stats.code, 0) << stats.err;
-  EXPECT_EQ(json_of(stats)["episodes"], 5);
-  const CliResult exact = cli("prune " + path("agent.json") + " -o " + path("exact.json"));
-  ASSERT_EQ(exact.code, 0) << exact.err;
-  EXPECT_EQ(eval_json("exact.json")["episodes"], eval_json("agent.json")["episodes"]);
-  const CliResult report =
-      cli("report " + path("agent.json") + " --env " + env() + " --seed 5 -o " + path("report"));
-  ASSERT_EQ(report.code, 0) << report.err;
-  const std::string data = testing::read_text(*scratch_ / "report" / "index.html");
-  EXPECT_NE(data.find("previous scan"), std::string::npos);  // the second scan's input names
-  const CliResult codegen = cli("codegen " + path("agent.json") + " -o " + path("c") +
-                                " --verify-episodes 0..1 --env " + env());
-  EXPECT_EQ(codegen.code, 0) << codegen.err << codegen.out;
+  expect_stats_prune_report_codegen("previous scan");
 }
 
-TEST_F(PreviousScanCli, IsRefusedInTheForestOfOneScan) {
-  ASSERT_EQ(trained_.code, 0) << trained_.err;
-  const CliResult misfit = cli("trace " + path("agent.json") + " --env " +
-                               env_file("dynamic.json") + " --seed 1 -o " + path("misfit.json"));
-  EXPECT_EQ(misfit.code, 2);
-  EXPECT_NE(misfit.err.find("reads 144 inputs but the environment has 72 LiDAR beams"),
-            std::string::npos)
-      << misfit.err;
-}
+TEST_F(PreviousScanCli, IsRefusedInTheForestOfOneScan) { expect_refused_in_plain_forest(144); }
 
 }  // namespace
 }  // namespace tpgx

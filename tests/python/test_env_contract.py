@@ -240,3 +240,25 @@ def test_previous_scan_doubles_the_observation():
     venv = tx.VectorForestEnv(ENVS / "dynamic_previous_scan.json", 2)
     assert venv.single_observation_space.shape == (144,)
     assert venv.reset(seed=1)[0].shape == (2, 144)
+
+
+def test_sector_minima_follow_the_scan():
+    """With "lidar_sector_minima": 12 the observation is the scan, then the minimum of each
+    sector of six beams; the episode is the plain forest's."""
+    env = tx.ForestEnv(ENVS / "dynamic_sectors.json")
+    plain = tx.ForestEnv(DYNAMIC)
+    assert env.observation_space.shape == (84,)
+    obs, _ = env.reset(seed=4)
+    scan, _ = plain.reset(seed=4)
+    for action in [None, 9, 9, 19, 35, 9, 9]:
+        if action is not None:
+            obs, _, terminated, truncated, info = env.step(action)
+            scan, _, _, _, plain_info = plain.step(action)
+            assert info["x"] == plain_info["x"] and info["y"] == plain_info["y"]
+        assert obs.shape == (84,) and env.observation_space.contains(obs)
+        assert np.array_equal(obs[:72], scan)
+        assert np.array_equal(obs[72:], scan.reshape(12, 6).min(axis=1))
+        if action is not None and (terminated or truncated):
+            break
+    venv = tx.VectorForestEnv(ENVS / "dynamic_sectors.json", 2)
+    assert venv.reset(seed=1)[0].shape == (2, 84)
