@@ -33,6 +33,7 @@ constexpr CForm kForms[] = {
     {Opcode::sin, "sin$f($a)", true},
     {Opcode::tan, "tan$f($a)", true},
     {Opcode::relu, "$a > $0 ? $a : $0", false},
+    {Opcode::min, "$b < $a ? $b : $a", false},
 };
 // An instruction added to TPGX_INSTRUCTIONS needs its C form here, in the same place.
 static_assert(std::size(kForms) == static_cast<std::size_t>(tpg::kOpcodeCount));

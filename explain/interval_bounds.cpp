@@ -114,12 +114,13 @@ BidInterval apply_interval(tpg::Opcode op, const BidInterval& a, const BidInterv
   }
   if (arity == 2 && (!a.has_value() || !b.has_value())) {
     // One side is NaN only.
-    if (op == Opcode::max && a.has_value()) return {a.lo, a.hi, a.may_nan};  // max(a, NaN) = a
+    // max(a, NaN) = min(a, NaN) = a
+    if ((op == Opcode::max || op == Opcode::min) && a.has_value()) return {a.lo, a.hi, a.may_nan};
     return nan_only();
   }
   // One rule per opcode below (no default, so -Wswitch names a missing one); this count makes a
   // new opcode fail to build here until its sound interval rule is written.
-  static_assert(tpg::kOpcodeCount == 11, "a new opcode needs its interval rule in this switch");
+  static_assert(tpg::kOpcodeCount == 12, "a new opcode needs its interval rule in this switch");
   const bool nan_in = a.may_nan || (arity == 2 && b.may_nan);
   switch (op) {
     case Opcode::add:
@@ -152,6 +153,11 @@ BidInterval apply_interval(tpg::Opcode op, const BidInterval& a, const BidInterv
       // (a < b) ? b : a. A NaN b returns a, a NaN a returns a (NaN).
       const double lo = b.may_nan ? a.lo : std::max(a.lo, b.lo);
       return {lo, std::max(a.hi, b.hi), a.may_nan};
+    }
+    case Opcode::min: {
+      // (b < a) ? b : a. A NaN b returns a, a NaN a returns a (NaN).
+      const double hi = b.may_nan ? a.hi : std::min(a.hi, b.hi);
+      return {std::min(a.lo, b.lo), hi, a.may_nan};
     }
     case Opcode::exp:
       return monotone_unary(static_cast<double (*)(double)>(std::exp), a);

@@ -66,6 +66,11 @@ class FormulaBuilder {
         // (x < -inf) ? -inf : x is x for every x, NaN included.
         if (is_constant(y, -std::numeric_limits<double>::infinity())) return a;
         break;
+      case Opcode::min:
+        if (a == b) return a;
+        // (inf < x) ? inf : x is x for every x, NaN included.
+        if (is_constant(y, std::numeric_limits<double>::infinity())) return a;
+        break;
       case Opcode::relu:
         if (x.kind == FormulaNode::kOperation && x.op == Opcode::relu) return a;
         break;

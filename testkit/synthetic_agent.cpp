@@ -5,6 +5,7 @@
 
 #include "core/forest/actions.hpp"
 #include "core/forest/config.hpp"
+#include "core/tpg/instruction_set.hpp"
 #include "core/util/rng.hpp"
 
 namespace tpgx::testkit {
@@ -49,6 +50,11 @@ tpg::Agent make_random_agent(std::uint64_t seed, const RandomAgentOptions& o) {
   Rng rng(hash_seq({0x5EED0A6E7ULL, seed}));
   tpg::Agent agent = study_shaped_agent();
   agent.observation_size = o.observation_size;
+  if (o.every_instruction) {
+    agent.instruction_names.clear();
+    for (int op = 0; op < tpg::kOpcodeCount; ++op)
+      agent.instruction_names.emplace_back(tpg::opcode_name(static_cast<tpg::Opcode>(op)));
+  }
   agent.provenance["seed"] = seed;
   forest::ForestConfig config;
   config.nb_actions = o.env_actions;

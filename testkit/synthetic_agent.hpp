@@ -15,10 +15,12 @@ struct RandomAgentOptions {
   double shared_program = 0.2;  // probability that an edge reuses an existing program
   int observation_size = 72;
   int env_actions = 40;
+  // Draw from every instruction the engine knows (min too), not only the study's 11.
+  bool every_instruction = false;
 };
 
-// A valid random agent (study instruction set, 16 registers, 5 constants), a pure function of
-// `seed`. Its bids include NaN and infinities, as real agents' do.
+// A valid random agent (study instruction set unless options.every_instruction, 16 registers,
+// 5 constants), a pure function of `seed`. Its bids include NaN and infinities, as real agents' do.
 tpg::Agent make_random_agent(std::uint64_t seed, const RandomAgentOptions& options = {});
 
 // A two-team agent for long episodes: it creeps forward at 0.1 m/s while the forward beam

@@ -209,8 +209,14 @@ void check_round_trip(const Agent& a, const std::vector<Program>& programs, cons
 GegelatiExport export_gegelati_dot(const Agent& a, const GegelatiExportOptions& options) {
   if (a.instruction_names.size() > study_instruction_names().size() ||
       !std::equal(a.instruction_names.begin(), a.instruction_names.end(),
-                  study_instruction_names().begin()))
-    throw GegelatiExportError("GEGELATI export needs the study's instruction set in its order");
+                  study_instruction_names().begin())) {
+    std::string names;
+    for (const std::string& n : a.instruction_names) names += (names.empty() ? "" : ", ") + n;
+    throw GegelatiExportError(
+        "GEGELATI export needs the study's instruction set in its order (minus, add, mult, div, "
+        "max, exp, ln, cos, sin, tan, relu, or a prefix of it); this agent's is: " +
+        names);
+  }
   GegelatiExport result;
   const std::vector<Program> programs = programs_for_gegelati(a, options, result.changes);
   result.text = dot_text(a, programs);

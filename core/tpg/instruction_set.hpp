@@ -27,12 +27,16 @@ namespace tpgx::tpg {
   X(sin, 1, std::sin(a))        \
   X(tan, 1, std::tan(a))        \
   X(relu, 1, (a > 0) ? a : 0.0) \
+  X(min, 2, (b < a) ? b : a)    \
   TPGX_EXTRA_INSTRUCTIONS(X)
 
 // Empty: a build may append opcodes here (the extra-opcode test does) without editing this file.
 #ifndef TPGX_EXTRA_INSTRUCTIONS
 #define TPGX_EXTRA_INSTRUCTIONS(X)
 #endif
+
+// min is not the study's: a params file's "instructions" may add it (docs/training.md). Its NaN
+// rule mirrors max's: min(a, NaN) = a, min(NaN, b) = NaN.
 
 // Opcodes of every instruction the engine knows (an agent's instruction set names a subset).
 enum class Opcode : std::uint8_t {

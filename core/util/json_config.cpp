@@ -103,6 +103,23 @@ void JsonFields::read(const char* key, std::vector<int>& out, std::size_t min_si
   out = std::move(values);
 }
 
+void JsonFields::read(const char* key, std::vector<std::string>& out, std::size_t min_size,
+                      std::size_t max_size) {
+  const nlohmann::json* v = find(key);
+  if (!v) return;
+  if (!v->is_array() || v->size() < min_size || v->size() > max_size)
+    fail(key, "expected an array of " + std::to_string(min_size) + " to " +
+                  std::to_string(max_size) + " strings, got " + v->dump());
+  std::vector<std::string> values;
+  for (std::size_t i = 0; i < v->size(); ++i) {
+    if (!(*v)[i].is_string())
+      fail(std::string(key) + "[" + std::to_string(i) + "]",
+           "expected a string, got " + (*v)[i].dump());
+    values.push_back((*v)[i].get<std::string>());
+  }
+  out = std::move(values);
+}
+
 void JsonFields::read(const char* key, std::uint64_t& out) {
   const nlohmann::json* v = find(key);
   if (!v) return;

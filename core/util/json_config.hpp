@@ -42,6 +42,9 @@ class JsonFields {
   // An array of [min_size, max_size] integers, each in [min, max].
   void read(const char* key, std::vector<int>& out, std::size_t min_size, std::size_t max_size,
             int min, int max);
+  // An array of [min_size, max_size] strings.
+  void read(const char* key, std::vector<std::string>& out, std::size_t min_size,
+            std::size_t max_size);
   // A nested object; returns a reader for it (or for an empty object when absent).
   JsonFields object(const char* key);
   bool has(const char* key) const;

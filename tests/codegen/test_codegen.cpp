@@ -183,6 +183,7 @@ TEST(Codegen, RandomAgentsDecideAsTheEngineWithGccAndClang) {
     o.teams = 3 + static_cast<int>(seed % 7);
     o.max_lines = 3 + static_cast<int>(seed % 10);
     o.shared_program = 0.4;
+    o.every_instruction = seed % 2 == 1;  // min too
     agents.push_back(testkit::make_random_agent(500 + seed, o));
     libs.push_back(
         generate_c_library(agents.back(), all_roots_options(agents.back(), tagged_prefix(seed))));

@@ -180,9 +180,10 @@ TEST(Formula, RandomAgentsWithConstantsAndSpecialValues) {
     for (int b = 0; b < 72; ++b)
       obs.values.push_back(row % 4 == 3 ? specials[rng.below(std::size(specials))]
                                         : rng.uniform01());
-  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+  for (std::uint64_t seed = 0; seed < 60; ++seed) {
     RandomAgentOptions o;
     o.max_lines = 4 + static_cast<int>(seed % 20);
+    o.every_instruction = seed >= 40;  // min too
     check_agent(make_random_agent(seed, o), obs, "random agent " + std::to_string(seed));
   }
 }

@@ -109,6 +109,20 @@ TEST(Robustness, RandomAgentsRadiiAreSound) {
   EXPECT_GT(positive, 0) << "no decision with a finite positive radius: nothing was tested";
 }
 
+TEST(Robustness, RandomAgentsOfEveryInstructionRadiiAreSound) {
+  int positive = 0;
+  for (std::uint64_t seed = 0; seed < 8; ++seed) {
+    RandomAgentOptions o;
+    o.teams = 3 + static_cast<int>(seed % 6);
+    o.max_lines = 4 + static_cast<int>(seed % 9);
+    o.every_instruction = true;  // min too
+    const tpg::Agent agent = make_random_agent(2000 + seed, o);
+    const EpisodeTrace t = trace_episode(agent, study_forest(), seed, 0);
+    positive += check_sound(agent, t, 30, 200, seed);
+  }
+  EXPECT_GT(positive, 0) << "no decision with a finite positive radius: nothing was tested";
+}
+
 TEST(Robustness, BundledAgentsRadiiAreSound) {
   for (const auto& [agent_file, env_file, seed] :
        {std::tuple{"static50.json", "static50.json", 3}, {"dynamic.json", "dynamic.json", 1}}) {

@@ -48,6 +48,8 @@ std::vector<tpg::Agent> test_agents() {
     o.teams = 3 + static_cast<int>(s % 6);
     o.max_lines = 12;
     agents.push_back(make_random_agent(s, o));
+    o.every_instruction = true;  // min too
+    agents.push_back(make_random_agent(1000 + s, o));
   }
   agents.push_back(make_cautious_agent());
   const auto dir = tpgx::testing::gegelati_fixture_dir();

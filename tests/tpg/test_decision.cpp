@@ -127,6 +127,10 @@ TEST(ProgramAnalysis, IntronsAndReadSets) {
 TEST(Interpreter, InstructionSemantics) {
   EXPECT_TRUE(std::isnan(apply_opcode(Opcode::max, std::nan(""), 1.0)));
   EXPECT_EQ(apply_opcode(Opcode::max, 1.0, std::nan("")), 1.0);
+  EXPECT_TRUE(std::isnan(apply_opcode(Opcode::min, std::nan(""), 1.0)));
+  EXPECT_EQ(apply_opcode(Opcode::min, 1.0, std::nan("")), 1.0);
+  EXPECT_EQ(apply_opcode(Opcode::min, 2.0, -3.0), -3.0);
+  EXPECT_EQ(apply_opcode(Opcode::min, -3.0, 2.0), -3.0);
   EXPECT_EQ(apply_opcode(Opcode::relu, std::nan(""), 0), 0.0);
   EXPECT_EQ(apply_opcode(Opcode::div, 1.0, 0.0), INFINITY);
   EXPECT_EQ(apply_opcode(Opcode::ln, 0.0, 0), -INFINITY);
@@ -165,10 +169,16 @@ bool same_value(double x, double y) {
 
 // Random programs rich in chains (the shapes that forwarding and fused pairs handle) give the
 // reference's result bit for bit; the test also checks that every handler kind was exercised.
-TEST(Interpreter, ForwardingAndFusedPairsMatchTheLineByLineReference) {
+// The study's instruction set, or every instruction the engine knows (min too).
+void expect_interpreter_matches_reference(bool every_instruction) {
   Agent a;
   a.observation_size = 72;
   a.actions = {{0, "a"}};
+  if (every_instruction) {
+    a.instruction_names.clear();
+    for (int op = 0; op < kOpcodeCount; ++op)
+      a.instruction_names.emplace_back(opcode_name(static_cast<Opcode>(op)));
+  }
   Rng rng(11);
   for (int p = 0; p < 400; ++p) {
     Program prog;
@@ -176,7 +186,7 @@ TEST(Interpreter, ForwardingAndFusedPairsMatchTheLineByLineReference) {
     const int length = 1 + static_cast<int>(rng.below(40));
     for (int l = 0; l < length; ++l) {
       Line line;
-      line.instruction = static_cast<std::uint8_t>(rng.below(11));
+      line.instruction = static_cast<std::uint8_t>(rng.below(a.instruction_names.size()));
       // Few registers, so that lines read what the previous one wrote.
       line.destination = static_cast<std::uint8_t>(rng.below(3));
       for (Operand& o : line.operands) {
@@ -213,6 +223,14 @@ TEST(Interpreter, ForwardingAndFusedPairsMatchTheLineByLineReference) {
           << "program " << p << " trial " << trial << ": " << got << " vs " << want;
     }
   }
+}
+
+TEST(Interpreter, ForwardingAndFusedPairsMatchTheLineByLineReference) {
+  expect_interpreter_matches_reference(false);
+}
+
+TEST(Interpreter, EveryInstructionMatchesTheLineByLineReference) {
+  expect_interpreter_matches_reference(true);
 }
 
 }  // namespace

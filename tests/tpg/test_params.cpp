@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "core/tpg/evolution/params.hpp"
+#include "core/tpg/instruction_set.hpp"
 #include "core/util/json_config.hpp"
 
 namespace tpgx::tpg {
@@ -163,6 +164,40 @@ TEST(Params, ParentTournamentSizeKey) {
                 .find("'parentTournamentSize'"),
             std::string::npos);
   EXPECT_EQ(params_error_of(R"({"evolution": "gegelati-1.4", "parentTournamentSize": 1})"), "");
+}
+
+// instructions is tpg-explain's key: the study's set when absent (or given as the study's list,
+// which is not written back), any set of known names otherwise; unknown names, repeats, an
+// empty list and another set with GEGELATI's rules are refused, naming the field.
+TEST(Params, InstructionsKey) {
+  const TrainParams study =
+      load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
+  EXPECT_TRUE(study.instructions.empty());
+  EXPECT_EQ(study.instruction_set(), study_instruction_names());
+  EXPECT_FALSE(train_params_to_json(study).contains("instructions"));
+  nlohmann::json listed = {{"instructions", study_instruction_names()}};
+  EXPECT_TRUE(train_params_from_json(listed, "x").instructions.empty());
+  std::vector<std::string> with_min = study_instruction_names();
+  with_min.push_back("min");
+  const TrainParams p = train_params_from_json(nlohmann::json{{"instructions", with_min}}, "x");
+  EXPECT_EQ(p.instruction_set(), with_min);
+  const nlohmann::json written = train_params_to_json(p);
+  EXPECT_EQ(written["instructions"], with_min);
+  EXPECT_EQ(train_params_to_json(train_params_from_json(written, "x")), written);
+  EXPECT_EQ(train_params_from_json(nlohmann::json{{"instructions", {"min", "add"}}}, "x")
+                .instruction_set(),
+            (std::vector<std::string>{"min", "add"}));
+  for (const char* bad :
+       {R"({"instructions": ["add", "cube"]})", R"({"instructions": ["add", "add"]})",
+        R"({"instructions": []})", R"({"instructions": "add"})", R"({"instructions": ["add", 3]})",
+        R"({"evolution": "gegelati-1.4", "instructions": ["add", "min"]})"})
+    EXPECT_NE(params_error_of(bad).find("'instructions"), std::string::npos) << bad;
+  EXPECT_NE(params_error_of(R"({"instructions": ["add", "cube"]})").find("known: minus, add"),
+            std::string::npos);
+  EXPECT_EQ(
+      params_error_of(R"({"evolution": "gegelati-1.4", "instructions": ["minus", "add", "mult",
+            "div", "max", "exp", "ln", "cos", "sin", "tan", "relu"]})"),
+      "");
 }
 
 }  // namespace

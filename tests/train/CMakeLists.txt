@@ -14,3 +14,6 @@ tpgx_add_test(test_worker_errors
   SOURCES test_worker_errors.cpp ${CMAKE_SOURCE_DIR}/cli/exit_status.cpp
   LIBS tpgx_train)
 target_include_directories(test_worker_errors PRIVATE ${CMAKE_SOURCE_DIR})
+# A run with the params key "instructions" (the study's set and min) through every command.
+tpgx_add_test(test_instructions_cli SOURCES test_instructions_cli.cpp LIBS tpgx_util)
+add_dependencies(test_instructions_cli tpg-explain)

@@ -3,9 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/tpg/instruction_set.hpp"
 #include "core/util/json_config.hpp"
 
 namespace tpgx::tpg {
+
+const std::vector<std::string>& TrainParams::instruction_set() const {
+  return instructions.empty() ? study_instruction_names() : instructions;
+}
 
 int TrainParams::initial_roots(int nb_actions) const {
   if (tpg.initNbRoots > 0) return tpg.initNbRoots;
@@ -70,6 +75,22 @@ TrainParams train_params_from_json(const nlohmann::json& doc, const std::string&
   top.read("nbIterationsPerJob", p.nbIterationsPerJob, 1, kBig);
   top.read("parentTournamentSize", p.parentTournamentSize, 1, kBig);
   top.read("actionProfileNiches", p.actionProfileNiches);
+  top.read("instructions", p.instructions, 1, kOpcodeCount);
+  for (std::size_t i = 0; i < p.instructions.size(); ++i) {
+    const std::string& name = p.instructions[i];
+    if (!opcode_from_name(name)) {
+      std::string known;
+      for (int op = 0; op < kOpcodeCount; ++op)
+        known += (op ? ", " : "") + std::string(opcode_name(static_cast<Opcode>(op)));
+      top.fail("instructions", "'" + name + "' is not an instruction; known: " + known);
+    }
+    if (std::find(p.instructions.begin(), p.instructions.begin() + static_cast<long>(i), name) !=
+        p.instructions.begin() + static_cast<long>(i))
+      top.fail("instructions", "'" + name + "' appears twice");
+  }
+  // The study's list is the default: normalise it away, so the file reads and writes as one
+  // without the key.
+  if (p.instructions == study_instruction_names()) p.instructions.clear();
   JsonFields mutation = top.object("mutation");
   JsonFields tpg = mutation.object("tpg");
   tpg.read("nbRoots", p.tpg.nbRoots, 1, kBig);
@@ -111,6 +132,10 @@ TrainParams train_params_from_json(const nlohmann::json& doc, const std::string&
     throw ConfigError(origin +
                       ": field 'actionProfileNiches': GEGELATI 1.4.0 removes the worst roots "
                       "whatever they do; niches need evolution 'tpg-explain'");
+  if (p.evolution == EvolutionMode::kGegelati14 && !p.instructions.empty())
+    throw ConfigError(origin +
+                      ": field 'instructions': the gegelati-1.4 mode runs the study's 11 "
+                      "instructions; another set needs evolution 'tpg-explain'");
   if (p.evolution == EvolutionMode::kGegelati14) {
     // GEGELATI's constants are int32 drawn in [minConstValue, maxConstValue] (it reads the two
     // keys with asInt).
@@ -166,6 +191,7 @@ nlohmann::json train_params_to_json(const TrainParams& p) {
   if (p.evolution != EvolutionMode::kTpgExplain) j["evolution"] = evolution_mode_name(p.evolution);
   if (p.parentTournamentSize != 1) j["parentTournamentSize"] = p.parentTournamentSize;
   if (p.actionProfileNiches) j["actionProfileNiches"] = true;
+  if (!p.instructions.empty()) j["instructions"] = p.instructions;
   if (p.doValidation) {
     j["nbValidationEpisodes"] = p.nbValidationEpisodes;
     j["nbValidatedRootsPerGeneration"] = p.nbValidatedRootsPerGeneration;

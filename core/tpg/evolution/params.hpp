@@ -3,6 +3,7 @@
 // (JSON with // comments, nested "mutation": {"tpg", "prog"}) unchanged.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -72,10 +73,16 @@ struct TrainParams {
   // niche (its second most used action this generation, selection_rules.hpp). False, the
   // default, is every earlier run's removal, and is not written in params.
   bool actionProfileNiches = false;
+  // tpg-explain's key: the instruction set of a run from a random graph, by name
+  // (core/tpg/instruction_set.hpp: the study's 11 and min). Empty, the default, is the study's
+  // set (study_instruction_names()) that every earlier run used, and is not written in params.
+  std::vector<std::string> instructions;
   TpgMutationParams tpg;
   ProgramMutationParams prog;
 
   int initial_roots(int nb_actions) const;
+  // `instructions`, or the study's set when it is empty.
+  const std::vector<std::string>& instruction_set() const;
 };
 
 // Throws tpgx::ConfigError naming the file and the key (unknown keys are errors).

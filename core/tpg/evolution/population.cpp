@@ -206,7 +206,7 @@ Population initial_population(const TrainParams& params, const std::vector<std::
   if (params.evolution == EvolutionMode::kGegelati14)
     return gegelati_initial_population(params, labels, observation_size, rng);
   Population pop;
-  pop.graph.instruction_names = study_instruction_names();
+  pop.graph.instruction_names = params.instruction_set();
   pop.graph.nb_registers = params.nbRegisters;
   pop.graph.nb_constants = params.nbProgramConstant;
   pop.graph.observation_size = observation_size;
