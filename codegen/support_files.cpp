@@ -192,8 +192,8 @@ std::string readme(const GeneratedLibrary& lib) {
   if (o.precision == Precision::kDouble) {
     s << "The decisions are the tpg-explain engine's, bit for bit, where libm is glibc's (every "
          "bid is the engine's double; NaN ranks -inf; ties go to the last edge). Elsewhere "
-         "+ - * / max min relu are still exact IEEE operations, but another libm's exp, log, cos, sin "
-         "and tan may differ by an ulp, which can flip a close comparison.\n";
+         "+ - * / max min relu are still exact IEEE operations, but another libm's exp, log, cos, "
+         "sin and tan may differ by an ulp, which can flip a close comparison.\n";
   } else {
     s << "Single precision: this variant can decide differently from the double engine (see "
          "`tpg-explain codegen --verify` for how often on your observations).\n";

@@ -44,3 +44,16 @@ def test_where_agents_crash_example():
     out = run(SOURCE / "examples/python/where_agents_crash.py", agents / "dynamic.json",
               "--seeds", "1000..1009", "--static-part-agent", agents / "static100.json")
     assert f"{agents / 'static100.json'} then {agents / 'dynamic.json'}: goals" in out
+
+
+def test_reactive_rule_example():
+    out = run(SOURCE / "examples/python/reactive_rule.py", "--choose-on", "1000..1001",
+              "--report-on", "1002..1004")
+    assert "grid search on 1000..1001: the five best of 72 settings" in out
+    best = [line for line in out.splitlines() if line.startswith("the best on 1002..1004: ")]
+    assert len(best) == 1 and "%" in best[0], out
+    # The rule reads one scan of 72 beams: a forest with more inputs is refused by name.
+    done = subprocess.run([sys.executable, str(SOURCE / "examples/python/reactive_rule.py"),
+                           "--env", str(SOURCE / "examples/envs/dynamic_sectors.json")],
+                          capture_output=True, text=True, env=dict(os.environ), timeout=600)
+    assert done.returncode == 2 and "dynamic_sectors.json" in done.stderr and "84 inputs" in done.stderr
