@@ -36,7 +36,15 @@ def load_policy(path):
 
 
 env = tx.ForestEnv(args.env)
-static_limit = tx.forest_config(args.env)["y_static_limit"]
+config = tx.forest_config(args.env)
+static_limit = config["y_static_limit"]
+
+
+def left_the_area(x, y):
+    """The UAV's centre is outside x_lim x y_lim: a collision with the area's edge, not a tree."""
+    return not (config["x_lim"]["min"] <= x <= config["x_lim"]["max"]
+                and config["y_lim"]["min"] <= y <= config["y_lim"]["max"])
+
 teacher = tx.PpoModel.load(args.teacher)
 below = load_policy(args.static_part_agent) if args.static_part_agent else None
 labels = env.action_labels
@@ -44,7 +52,8 @@ for path in args.agents:
     policy = load_policy(path)
     outcomes, parts = collections.Counter(), collections.Counter()
     before, teacher_before = collections.Counter(), collections.Counter()
-    agreed = decisions = agreed_at_last = 0
+    agreed = decisions = agreed_at_last = at_edge = 0
+    final_x = 0.0
     for seed in range(first, last + 1):
         obs, info = env.reset(seed=seed)
         steps = []  # (action, the teacher's choice) of every step
@@ -55,11 +64,13 @@ for path in args.agents:
             obs, _, terminated, truncated, info = env.step(steps[-1][0])
             done = terminated or truncated
         outcomes[info["outcome"]] += 1
+        final_x += info["x"]
         agreed += sum(a == b for a, b in steps)
         decisions += len(steps)
         if info["outcome"] != "collision":
             continue
         parts["static part" if info["y"] < static_limit else "moving rows"] += 1
+        at_edge += left_the_area(info["x"], info["y"])
         agreed_at_last += steps[-1][0] == steps[-1][1]
         for a, b in steps[-args.last:]:
             before[labels[a]] += 1
@@ -67,8 +78,9 @@ for path in args.agents:
     collisions = max(1, outcomes["collision"])
     name = f"{args.static_part_agent} then {path}" if below is not None else path
     print(f"{name}: goals {outcomes['goal']}, collisions {outcomes['collision']} "
-          f"(static part {parts['static part']}, moving rows {parts['moving rows']}), "
-          f"truncations {outcomes['truncation']} on seeds {args.seeds}")
+          f"(static part {parts['static part']}, moving rows {parts['moving rows']}; "
+          f"with the area's edge {at_edge}), truncations {outcomes['truncation']} on seeds "
+          f"{args.seeds}; mean final x {final_x / (last - first + 1):.2f} m")
     print(f"  the teacher's choice: {100 * agreed / decisions:.1f}% of {decisions} decisions, "
           f"{100 * agreed_at_last / collisions:.0f}% of the last steps before a collision")
     top = lambda c: ", ".join(f"{k} {v}" for k, v in c.most_common(6))

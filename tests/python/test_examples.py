@@ -39,6 +39,7 @@ def test_where_agents_crash_example():
               agents / "ppo_dynamic.json", "--seeds", "1000..1019")
     lines = out.splitlines()
     assert lines[0].startswith(f"{agents / 'dynamic.json'}: goals ") and "moving rows" in lines[0]
+    assert "with the area's edge " in lines[0] and "mean final x " in lines[0]
     # The teacher's own choices are always the teacher's.
     assert "the teacher's choice: 100.0% of" in out
     out = run(SOURCE / "examples/python/where_agents_crash.py", agents / "dynamic.json",
