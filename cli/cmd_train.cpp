@@ -27,6 +27,7 @@
 #include "core/ppo/teacher_states.hpp"
 #include "core/tpg/agent_file.hpp"
 #include "core/tpg/evolution/trainer.hpp"
+#include "core/train/environment_mirror.hpp"
 #include "core/train/forest_task.hpp"
 #include "core/train/learning_curve.hpp"
 #include "core/util/atomic_file.hpp"
@@ -166,6 +167,11 @@ int run_train(const TrainOptions& o) {
           << env.max_steps() << "\n";
     setup.params = params;
     setup.make_environment = train::environment_factory(env);
+    setup.mirror = train::environment_mirror(env);
+    if (params.pMirrorEdge > 0 && !setup.mirror)
+      throw tpgx::ConfigError(o.params + ": field 'pMirrorEdge': the environment " + o.env +
+                              " has no mirror of its inputs and actions (the drone forest has "
+                              "one, without lidar_sector_minima)");
     if (!o.teacher.empty()) add_teacher(o, env, setup, log);
     setup.run_seed = o.seed;
     setup.threads = worker_threads(o.threads > 0 ? o.threads : params.nbThreads);

@@ -16,6 +16,7 @@ target_sources(tpgx_tpg PRIVATE
   evolution/gegelati_program_mutation.cpp
   evolution/archive.cpp
   evolution/population.cpp
+  evolution/edge_mirror.cpp
   evolution/gegelati_population.cpp
   evolution/evaluation_episode.cpp
   evolution/result_codec.cpp

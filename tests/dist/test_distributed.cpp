@@ -54,7 +54,7 @@ testing::CliResult run_mpi(const ScratchDir& dir, int processes, const std::stri
 }
 
 // A small run of the study's parameters (a few seconds), in one of the three rule sets, or with
-// tpg-explain's search keys (tournament parents, action-profile niches).
+// tpg-explain's search keys (tournament parents, action-profile niches, mirrored edges).
 std::string write_params(const ScratchDir& dir, const std::string& variant) {
   tpg::TrainParams p = testing::small_study_params(40, 2, 300, 200);
   p.archivingProbability = 0.05;
@@ -68,6 +68,7 @@ std::string write_params(const ScratchDir& dir, const std::string& variant) {
   if (variant == "search") {
     p.parentTournamentSize = 3;
     p.actionProfileNiches = true;
+    p.pMirrorEdge = 0.5;
   }
   const fs::path path = dir / ("params_" + variant + ".json");
   write_file_atomic(path, tpg::train_params_to_json(p).dump());

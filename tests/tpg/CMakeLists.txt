@@ -15,7 +15,8 @@ target_include_directories(test_evolution PRIVATE ${CMAKE_SOURCE_DIR})
 set(TPGX_EXTRA_OPCODE_SOURCES
   instruction_set.cpp agent.cpp program_analysis.cpp compiled_agent.cpp agent_file.cpp
   evolution/params.cpp evolution/program_mutation.cpp evolution/gegelati_program_mutation.cpp
-  evolution/archive.cpp evolution/population.cpp evolution/gegelati_population.cpp
+  evolution/archive.cpp evolution/population.cpp evolution/edge_mirror.cpp
+  evolution/gegelati_population.cpp
   evolution/selection_rules.cpp)
 list(TRANSFORM TPGX_EXTRA_OPCODE_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/core/tpg/)
 add_executable(tpgx_extra_opcode_engine extra_opcode/extra_opcode_main.cpp

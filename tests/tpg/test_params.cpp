@@ -200,5 +200,23 @@ TEST(Params, InstructionsKey) {
       "");
 }
 
+// pMirrorEdge is tpg-explain's key: written only when above 0, in [0, 1], refused with GEGELATI's
+// rules (which add copies of other teams' edges only).
+TEST(Params, MirrorEdgeKey) {
+  const TrainParams study =
+      load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
+  EXPECT_EQ(study.pMirrorEdge, 0.0);
+  EXPECT_FALSE(train_params_to_json(study).contains("pMirrorEdge"));
+  const TrainParams p = train_params_from_json(nlohmann::json{{"pMirrorEdge", 0.5}}, "x");
+  EXPECT_EQ(p.pMirrorEdge, 0.5);
+  const nlohmann::json written = train_params_to_json(p);
+  EXPECT_EQ(written["pMirrorEdge"], 0.5);
+  EXPECT_EQ(train_params_to_json(train_params_from_json(written, "x")), written);
+  for (const char* bad : {R"({"pMirrorEdge": 1.5})", R"({"pMirrorEdge": -0.1})",
+                          R"({"evolution": "gegelati-1.4", "pMirrorEdge": 0.5})"})
+    EXPECT_NE(params_error_of(bad).find("'pMirrorEdge'"), std::string::npos) << bad;
+  EXPECT_EQ(params_error_of(R"({"evolution": "gegelati-1.4", "pMirrorEdge": 0})"), "");
+}
+
 }  // namespace
 }  // namespace tpgx::tpg

@@ -427,5 +427,75 @@ TEST(InitialGraph, ExtraEdgesTakeTheLessUsedProgram) {
   expect_frequencies(taken, {1 / 3.0, 1 / 3.0, 1 / 3.0, 0.0}, "team 1's extra program");
 }
 
+// mirrored_program maps observation operands (their location modulo the observation size)
+// through the mirror, and leaves registers and constants.
+TEST(MirrorEdges, MirroredProgramReadsTheMirroredInputs) {
+  EdgeMirror m;
+  for (std::uint32_t i = 0; i < 4; ++i) m.input.push_back(3 - i);
+  Program p;
+  p.constants = {1, 2};
+  p.lines = {{1, 0, {{kObservation, 1}, {kRegisters, 3}}},
+             {2, 1, {{kConstants, 1}, {kObservation, 6}}}};
+  const Program q = mirrored_program(p, m);
+  EXPECT_EQ(q.lines[0].operands[0], (Operand{kObservation, 2}));
+  EXPECT_EQ(q.lines[0].operands[1], (Operand{kRegisters, 3}));
+  EXPECT_EQ(q.lines[1].operands[0], (Operand{kConstants, 1}));
+  EXPECT_EQ(q.lines[1].operands[1], (Operand{kObservation, 1}));  // 6 mod 4 = 2, mirrored to 1
+  EXPECT_EQ(q.constants, p.constants);
+  EXPECT_EQ(mirrored_program(q, m).lines[0], p.lines[0]);
+}
+
+// With pMirrorEdge 1 every added edge is the mirror of an edge the child had before it (its
+// program mirrored, its action mirrored), unless a program mutation changed it afterwards; with
+// 0 none is, and the draws are those of the default rules.
+TEST(MirrorEdges, AddedEdgesMirrorTheChildsOwn) {
+  EdgeMirror m;
+  for (std::uint32_t i = 0; i < 72; ++i) m.input.push_back((108 - i) % 72);
+  for (std::uint32_t a = 0; a < 8; ++a) m.action.push_back((8 - a) % 8);
+  TrainParams params;
+  params.tpg.pEdgeDestinationChange = 0;
+  params.tpg.pProgramMutation = 0.01;  // about one edge a child: few mirrors changed afterwards
+  static const Archive empty_archive(0);
+  for (const double p : {0.0, 1.0}) {
+    params.pMirrorEdge = p;
+    Rng rng(5);
+    int added = 0, mirrors = 0;
+    for (int draw = 0; draw < 300; ++draw) {
+      Population pop = make_population(8, {2, 3, 2, 4});
+      const std::uint32_t child = pop.add_team(pop.graph.teams[0]);
+      mutate_team(pop, child, all_teams(pop), params, empty_archive, rng, &m);
+      const std::vector<Edge>& edges = pop.graph.teams[child].edges;
+      // The parent's two edges come first (a team of two loses none); the rest were added.
+      for (std::size_t e = 2; e < edges.size(); ++e) {
+        ++added;
+        for (std::size_t f = 0; f < e; ++f)
+          if (pop.graph.programs[edges[e].program] ==
+                  mirrored_program(pop.graph.programs[edges[f].program], m) &&
+              edges[e].destination.index == m.action[edges[f].destination.index]) {
+            ++mirrors;
+            break;
+          }
+      }
+    }
+    ASSERT_GT(added, 300);
+    if (p == 0) {
+      EXPECT_EQ(mirrors, 0);
+    } else {
+      // A program mutation (at least one edge a child) can change a mirror afterwards.
+      EXPECT_GT(mirrors, added / 2);
+    }
+  }
+  // Without a mirror the key draws nothing: the child is the default rules' child.
+  params.pMirrorEdge = 1.0;
+  Rng a(9), b(9);
+  Population with = make_population(8, {2, 3}), without = make_population(8, {2, 3});
+  TrainParams plain = params;
+  plain.pMirrorEdge = 0;
+  mutate_team(with, with.add_team(with.graph.teams[0]), all_teams(with), params, empty_archive, a);
+  mutate_team(without, without.add_team(without.graph.teams[0]), all_teams(without), plain,
+              empty_archive, b);
+  EXPECT_EQ(with.graph.teams, without.graph.teams);
+}
+
 }  // namespace
 }  // namespace tpgx::tpg

@@ -17,3 +17,7 @@ target_include_directories(test_worker_errors PRIVATE ${CMAKE_SOURCE_DIR})
 # A run with the params key "instructions" (the study's set and min) through every command.
 tpgx_add_test(test_instructions_cli SOURCES test_instructions_cli.cpp LIBS tpgx_util)
 add_dependencies(test_instructions_cli tpg-explain)
+# The forest's mirror for pMirrorEdge, and a run with the key.
+tpgx_add_test(test_environment_mirror SOURCES test_environment_mirror.cpp LIBS tpgx_train tpgx_corridor)
+target_include_directories(test_environment_mirror PRIVATE ${CMAKE_SOURCE_DIR})
+add_dependencies(test_environment_mirror tpg-explain)

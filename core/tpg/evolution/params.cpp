@@ -75,6 +75,7 @@ TrainParams train_params_from_json(const nlohmann::json& doc, const std::string&
   top.read("nbIterationsPerJob", p.nbIterationsPerJob, 1, kBig);
   top.read("parentTournamentSize", p.parentTournamentSize, 1, kBig);
   top.read("actionProfileNiches", p.actionProfileNiches);
+  top.read("pMirrorEdge", p.pMirrorEdge, 0.0, 1.0);
   top.read("instructions", p.instructions, 1, kOpcodeCount);
   for (std::size_t i = 0; i < p.instructions.size(); ++i) {
     const std::string& name = p.instructions[i];
@@ -132,6 +133,10 @@ TrainParams train_params_from_json(const nlohmann::json& doc, const std::string&
     throw ConfigError(origin +
                       ": field 'actionProfileNiches': GEGELATI 1.4.0 removes the worst roots "
                       "whatever they do; niches need evolution 'tpg-explain'");
+  if (p.evolution == EvolutionMode::kGegelati14 && p.pMirrorEdge > 0)
+    throw ConfigError(origin +
+                      ": field 'pMirrorEdge': GEGELATI 1.4.0 adds copies of other teams' edges "
+                      "only; mirrored edges need evolution 'tpg-explain'");
   if (p.evolution == EvolutionMode::kGegelati14 && !p.instructions.empty())
     throw ConfigError(origin +
                       ": field 'instructions': the gegelati-1.4 mode runs the study's 11 "
@@ -192,6 +197,7 @@ nlohmann::json train_params_to_json(const TrainParams& p) {
   if (p.parentTournamentSize != 1) j["parentTournamentSize"] = p.parentTournamentSize;
   if (p.actionProfileNiches) j["actionProfileNiches"] = true;
   if (!p.instructions.empty()) j["instructions"] = p.instructions;
+  if (p.pMirrorEdge > 0) j["pMirrorEdge"] = p.pMirrorEdge;
   if (p.doValidation) {
     j["nbValidationEpisodes"] = p.nbValidationEpisodes;
     j["nbValidatedRootsPerGeneration"] = p.nbValidatedRootsPerGeneration;

@@ -77,6 +77,11 @@ struct TrainParams {
   // (core/tpg/instruction_set.hpp: the study's 11 and min). Empty, the default, is the study's
   // set (study_instruction_names()) that every earlier run used, and is not written in params.
   std::vector<std::string> instructions;
+  // tpg-explain's key: the probability that an edge added to a child is the mirror of one of its
+  // own edges (edge_mirror.hpp), instead of a copy of another team's. Needs an environment with a
+  // mirror (the drone forest without sector minima). 0, the default, draws nothing more than
+  // every earlier run, and is not written in params.
+  double pMirrorEdge = 0.0;
   TpgMutationParams tpg;
   ProgramMutationParams prog;
 

@@ -225,9 +225,9 @@ Population initial_population(const TrainParams& params, const std::vector<std::
     std::set<int> used;
     Team team;
     while (static_cast<int>(team.edges.size()) < nb_edges) {
-      int action = next_action < nb_actions
-                       ? next_action++
-                       : static_cast<int>(uniform_below<std::uint32_t>(rng, static_cast<std::size_t>(nb_actions)));
+      int action = next_action < nb_actions ? next_action++
+                                            : static_cast<int>(uniform_below<std::uint32_t>(
+                                                  rng, static_cast<std::size_t>(nb_actions)));
       if (used.count(action)) continue;
       used.insert(action);
       const std::uint32_t prog = pop.add_program(random_program(shape, params.prog, rng));
@@ -251,11 +251,28 @@ Program unique_mutation(const Population& pop, const Program& source, const Trai
   return prog;
 }
 
+// Appends to `child` the mirror of one of its edges, drawn uniformly: a new program reading the
+// mirrored inputs, to the mirrored action (a team destination is kept).
+void add_mirrored_edge(Population& pop, std::uint32_t child, const EdgeMirror& mirror, Rng& rng) {
+  const std::vector<Edge>& own = pop.graph.teams[child].edges;
+  const Edge source = own[uniform_below<std::uint32_t>(rng, own.size())];
+  Edge edge;
+  edge.program = pop.add_program(mirrored_program(pop.graph.programs[source.program], mirror));
+  edge.destination = source.destination;
+  if (!source.destination.is_team()) {
+    const int id = pop.graph.actions[source.destination.index].id;
+    const auto mirrored_id = static_cast<int>(mirror.action[static_cast<std::size_t>(id)]);
+    for (std::uint32_t v = 0; v < pop.graph.actions.size(); ++v)
+      if (pop.graph.actions[v].id == mirrored_id) edge.destination.index = v;
+  }
+  pop.graph.teams[child].edges.push_back(edge);
+}
+
 }  // namespace
 
 void mutate_team(Population& pop, std::uint32_t child,
                  const std::vector<std::uint32_t>& preexisting, const TrainParams& params,
-                 const Archive& archive, Rng& rng) {
+                 const Archive& archive, Rng& rng, const EdgeMirror* mirror) {
   const auto& tp = params.tpg;
   // Deletions: the first is certain above two edges, further ones geometric.
   {
@@ -267,12 +284,17 @@ void mutate_team(Population& pop, std::uint32_t child,
     }
   }
   // Additions: the first is certain below maxOutgoingEdges, further ones geometric; each copies
-  // an edge of another team.
+  // an edge of another team, or (pMirrorEdge) mirrors one of the child's own.
+  const bool mirrors = mirror != nullptr && params.pMirrorEdge > 0;
   {
     bool first = true;
     while (static_cast<int>(pop.graph.teams[child].edges.size()) < tp.maxOutgoingEdges &&
            pop.graph.teams.size() > 1 && (first || rng.chance(tp.pEdgeAddition))) {
       first = false;
+      if (mirrors && rng.chance(params.pMirrorEdge)) {
+        add_mirrored_edge(pop, child, *mirror, rng);
+        continue;
+      }
       std::uint32_t other = uniform_below<std::uint32_t>(rng, pop.graph.teams.size() - 1);
       if (other >= child) ++other;
       const auto& donor = pop.graph.teams[other].edges;
@@ -301,11 +323,13 @@ void mutate_team(Population& pop, std::uint32_t child,
     edge.program = prog;
     if (rng.chance(tp.pEdgeDestinationChange)) {
       if (rng.chance(tp.pEdgeDestinationIsAction) || preexisting.empty()) {
-        edge.destination = {VertexRef::kAction, uniform_below<std::uint32_t>(rng, pop.graph.actions.size())};
+        edge.destination = {VertexRef::kAction,
+                            uniform_below<std::uint32_t>(rng, pop.graph.actions.size())};
       } else {
         // A team that existed before this generation's copies: the child has no incoming edge,
         // so the graph stays acyclic.
-        edge.destination = {VertexRef::kTeam, preexisting[uniform_below<std::uint32_t>(rng, preexisting.size())]};
+        edge.destination = {VertexRef::kTeam,
+                            preexisting[uniform_below<std::uint32_t>(rng, preexisting.size())]};
       }
     }
   }
@@ -322,7 +346,8 @@ std::uint32_t draw_parent(const Population& pop, const std::vector<std::uint32_t
   return best;
 }
 
-int populate(Population& pop, const TrainParams& params, const Archive& archive, Rng& rng) {
+int populate(Population& pop, const TrainParams& params, const Archive& archive, Rng& rng,
+             const EdgeMirror* mirror) {
   if (params.evolution == EvolutionMode::kGegelati14)
     return gegelati_populate(pop, params, archive, rng);
   const std::vector<std::uint32_t> parents = pop.root_teams();
@@ -337,7 +362,7 @@ int populate(Population& pop, const TrainParams& params, const Archive& archive,
     const std::uint32_t parent = draw_parent(pop, parents, params.parentTournamentSize, rng);
     Team copy = pop.graph.teams[parent];
     const std::uint32_t child = pop.add_team(std::move(copy));
-    mutate_team(pop, child, preexisting, params, archive, rng);
+    mutate_team(pop, child, preexisting, params, archive, rng, mirror);
     // A child that points to a root team turns it into an inner team.
     nb_roots = pop.root_teams().size();
   }

@@ -11,6 +11,7 @@
 
 #include "core/tpg/agent.hpp"
 #include "core/tpg/evolution/archive.hpp"
+#include "core/tpg/evolution/edge_mirror.hpp"
 #include "core/tpg/evolution/params.hpp"
 #include "core/tpg/evolution/program_mutation.hpp"
 #include "core/util/json_reader.hpp"
@@ -68,9 +69,11 @@ Population initial_population(const TrainParams& params,
 // The default rules' mutation of a fresh copy `child` (docs/training.md): edge deletions and
 // additions, then program mutations and destination changes. `preexisting` lists the teams that
 // existed before this generation's first copy (the only teams an edge may be sent to).
+// With params.pMirrorEdge above 0 and a `mirror`, an added edge is, with that probability, the
+// mirror of one of the child's own edges.
 void mutate_team(Population& pop, std::uint32_t child,
                  const std::vector<std::uint32_t>& preexisting, const TrainParams& params,
-                 const Archive& archive, Rng& rng);
+                 const Archive& archive, Rng& rng, const EdgeMirror* mirror = nullptr);
 
 // A child's parent among `parents` (root teams): the best by mean score of parentTournamentSize
 // uniform draws (one draw, the uniform choice, by default).
@@ -82,6 +85,7 @@ std::uint32_t draw_parent(const Population& pop, const std::vector<std::uint32_t
 // With evolution "gegelati-1.4" it follows GEGELATI's populateTPG (gegelati_population.hpp).
 // Returns, with "gegelati-1.4", how many new programs were accepted without the archive finding
 // them unique (the bounded re-mutation gave up; GEGELATI has no bound); 0 with the default rules.
-int populate(Population& pop, const TrainParams& params, const Archive& archive, Rng& rng);
+int populate(Population& pop, const TrainParams& params, const Archive& archive, Rng& rng,
+             const EdgeMirror* mirror = nullptr);
 
 }  // namespace tpgx::tpg

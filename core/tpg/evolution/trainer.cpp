@@ -78,6 +78,13 @@ Trainer::Trainer(TrainerSetup setup)
   std::vector<std::string> labels;
   labels.reserve(static_cast<std::size_t>(env->nb_actions()));
   for (int a = 0; a < env->nb_actions(); ++a) labels.push_back(env->action_label(a));
+  if (setup_.params.pMirrorEdge > 0 &&
+      (!setup_.mirror ||
+       setup_.mirror->input.size() != static_cast<std::size_t>(env->observation_size()) ||
+       setup_.mirror->action.size() != static_cast<std::size_t>(env->nb_actions())))
+    throw ConfigError(
+        "params: field 'pMirrorEdge': this environment has no mirror of its inputs and actions "
+        "(the drone forest has one, without lidar_sector_minima)");
   Rng rng(hash_seq({kInitStream, setup_.run_seed}));
   population_ = initial_population(setup_.params, labels, env->observation_size(), rng);
 }
@@ -88,7 +95,8 @@ GenerationReport Trainer::run_generation() {
   report.generation = generation_;
   Rng populate_rng(
       hash_seq({kPopulateStream, setup_.run_seed, static_cast<std::uint64_t>(generation_)}));
-  report.uniqueness_give_ups = populate(population_, setup_.params, archive_, populate_rng);
+  report.uniqueness_give_ups = populate(population_, setup_.params, archive_, populate_rng,
+                                        setup_.mirror ? &*setup_.mirror : nullptr);
   evaluate(report);
   decimate();
   keep_best_by_training_score();

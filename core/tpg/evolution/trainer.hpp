@@ -54,6 +54,8 @@ struct TrainerSetup {
   nlohmann::json teacher_description;
   // Several processes (core/dist); null: this process runs every job. Never changes the run.
   std::shared_ptr<JobDistribution> distribution;
+  // The environment's mirror, for params.pMirrorEdge (the trainer refuses the key without one).
+  std::optional<EdgeMirror> mirror;
 };
 
 // Seed of the forest seen in iteration `iteration` of `generation`: the top bit is set, so it
