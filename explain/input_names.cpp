@@ -16,13 +16,14 @@ std::string InputNames::label(std::size_t input) const {
 InputNames lidar_input_names(std::size_t beams, bool previous_scan, std::size_t sector_minima) {
   static const char* const kCompass[] = {"right", "fwd-right", "fwd",  "fwd-left",
                                          "left",  "back-left", "back", "back-right"};
+  // The nearest eighth of a turn to the direction of beam half_beams / 2 (a half beam for the
+  // middle of an even sector), in integers so that beams on the axes land exactly on them.
+  const auto compass = [beams](std::size_t half_beams) {
+    return kCompass[(8 * half_beams + beams) / (2 * beams) % 8];
+  };
   InputNames names;
   names.prefix = "b";
-  for (std::size_t i = 0; i < beams; ++i) {
-    // Eighths of a turn, in integers so that beams on the axes land exactly on them.
-    const std::size_t sector = (16 * i + beams) / (2 * beams) % 8;
-    names.directions.emplace_back(kCompass[sector]);
-  }
+  for (std::size_t i = 0; i < beams; ++i) names.directions.emplace_back(compass(2 * i));
   if (previous_scan)
     for (std::size_t i = 0; i < beams; ++i)
       names.directions.push_back(names.directions[i] + ", previous scan");
@@ -30,9 +31,8 @@ InputNames lidar_input_names(std::size_t beams, bool previous_scan, std::size_t 
   const std::size_t width = sector_minima > 0 ? beams / sector_minima : 0;
   for (std::size_t k = 0; k < sector_minima; ++k) {
     const std::size_t first = k * width, last = first + width - 1;
-    const std::size_t middle = (16 * first + 8 * (width - 1) + beams) / (2 * beams) % 8;
     names.directions.push_back("min of b" + std::to_string(first) + "..b" + std::to_string(last) +
-                               ", " + kCompass[middle]);
+                               ", " + compass(first + last));
   }
   return names;
 }

@@ -250,15 +250,15 @@ ReportFiles build_report(const tpg::Agent& agent, const env::EnvConfig& config,
   add_graphs(agent, o.root, trace, usage_of(agent, stats), parts, out);
   const bool episode_only = seeds.first == o.seed && seeds.last == o.seed &&
                             parts.explanations.size() == trace.steps.size();
+  // One scan is drawn as a rose; wider observations (previous scan, sector minima) as bars.
+  const bool one_scan = config.observation_size() == config.scan_size();
   if (episode_only)
     add_importance(
         explain::importance_of(trace.observation_size, parts.explanations, trace.steps.size()),
-        names, config.observation_size() == config.scan_size(), "the decisions of this episode",
-        parts, out);
+        names, one_scan, "the decisions of this episode", parts, out);
   else
     add_importance(
-        explain::collect_importance(agent, config, seeds, o.root), names,
-        config.observation_size() == config.scan_size(),
+        explain::collect_importance(agent, config, seeds, o.root), names, one_scan,
         "the decisions of seeds " + std::to_string(seeds.first) + ".." + std::to_string(seeds.last),
         parts, out);
   std::optional<PpoPart> ppo;

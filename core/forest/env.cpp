@@ -54,7 +54,8 @@ void ForestEnv::write_sectors() {
   const int n = config_.n_lidar_beams, sectors = config_.lidar_sector_minima;
   const int at = config_.scans_size();
   write_sector_minima(distances_.data(), n, sectors, distances_.data() + at);
-  write_sector_minima(observation_.data(), n, sectors, observation_.data() + at);
+  // Each minimum is one of the readings, so dividing it gives the observation's minimum exactly.
+  for (int k = at; k < at + sectors; ++k) observation_[k] = distances_[k] / config_.lidar_range;
 }
 
 void ForestEnv::keep_as_previous_scan() {
