@@ -17,6 +17,7 @@ target_sources(tpgx_tpg PRIVATE
   evolution/archive.cpp
   evolution/population.cpp
   evolution/edge_mirror.cpp
+  evolution/crossover.cpp
   evolution/gegelati_population.cpp
   evolution/evaluation_episode.cpp
   evolution/result_codec.cpp

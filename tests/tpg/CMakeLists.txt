@@ -7,6 +7,7 @@ target_include_directories(test_tpg PRIVATE ${CMAKE_SOURCE_DIR})
 # Evolution operators in both rule sets (default and "gegelati-1.4").
 tpgx_add_test(test_evolution
   SOURCES test_program_mutation.cpp test_team_mutation.cpp test_archive_selection.cpp
+    test_crossover.cpp
   LIBS tpgx_tpg)
 target_include_directories(test_evolution PRIVATE ${CMAKE_SOURCE_DIR})
 
@@ -15,7 +16,7 @@ target_include_directories(test_evolution PRIVATE ${CMAKE_SOURCE_DIR})
 set(TPGX_EXTRA_OPCODE_SOURCES
   instruction_set.cpp agent.cpp program_analysis.cpp compiled_agent.cpp agent_file.cpp
   evolution/params.cpp evolution/program_mutation.cpp evolution/gegelati_program_mutation.cpp
-  evolution/archive.cpp evolution/population.cpp evolution/edge_mirror.cpp
+  evolution/archive.cpp evolution/population.cpp evolution/edge_mirror.cpp evolution/crossover.cpp
   evolution/gegelati_population.cpp
   evolution/selection_rules.cpp)
 list(TRANSFORM TPGX_EXTRA_OPCODE_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/core/tpg/)

@@ -200,22 +200,37 @@ TEST(Params, InstructionsKey) {
       "");
 }
 
-// pMirrorEdge is tpg-explain's key: written only when above 0, in [0, 1], refused with GEGELATI's
-// rules (which add copies of other teams' edges only).
-TEST(Params, MirrorEdgeKey) {
+// pMirrorEdge, pTeamCrossover and pProgramCrossover are tpg-explain's probabilities: 0 by
+// default and then not written, in [0, 1], refused above 0 with GEGELATI's rules (which copy
+// one parent per child, add copies of other teams' edges and only mutate programs).
+TEST(Params, TpgExplainProbabilityKeys) {
   const TrainParams study =
       load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
-  EXPECT_EQ(study.pMirrorEdge, 0.0);
-  EXPECT_FALSE(train_params_to_json(study).contains("pMirrorEdge"));
-  const TrainParams p = train_params_from_json(nlohmann::json{{"pMirrorEdge", 0.5}}, "x");
-  EXPECT_EQ(p.pMirrorEdge, 0.5);
-  const nlohmann::json written = train_params_to_json(p);
-  EXPECT_EQ(written["pMirrorEdge"], 0.5);
-  EXPECT_EQ(train_params_to_json(train_params_from_json(written, "x")), written);
-  for (const char* bad : {R"({"pMirrorEdge": 1.5})", R"({"pMirrorEdge": -0.1})",
-                          R"({"evolution": "gegelati-1.4", "pMirrorEdge": 0.5})"})
-    EXPECT_NE(params_error_of(bad).find("'pMirrorEdge'"), std::string::npos) << bad;
-  EXPECT_EQ(params_error_of(R"({"evolution": "gegelati-1.4", "pMirrorEdge": 0})"), "");
+  const nlohmann::json study_written = train_params_to_json(study);
+  const std::pair<const char*, double TrainParams::*> keys[] = {
+      {"pMirrorEdge", &TrainParams::pMirrorEdge},
+      {"pTeamCrossover", &TrainParams::pTeamCrossover},
+      {"pProgramCrossover", &TrainParams::pProgramCrossover}};
+  for (const auto& [key, member] : keys) {
+    SCOPED_TRACE(key);
+    EXPECT_EQ(study.*member, 0.0);
+    EXPECT_FALSE(study_written.contains(key));
+    const TrainParams p = train_params_from_json(nlohmann::json{{key, 0.5}}, "x");
+    EXPECT_EQ(p.*member, 0.5);
+    for (const auto& [other, other_member] : keys) {
+      if (other_member != member) {
+        EXPECT_EQ(p.*other_member, 0.0) << other;
+      }
+    }
+    const nlohmann::json written = train_params_to_json(p);
+    EXPECT_EQ(written[key], 0.5);
+    EXPECT_EQ(train_params_to_json(train_params_from_json(written, "x")), written);
+    const std::string k(key);
+    for (const std::string& bad : {"{\"" + k + "\": 1.5}", "{\"" + k + "\": -0.1}",
+                                   "{\"evolution\": \"gegelati-1.4\", \"" + k + "\": 0.5}"})
+      EXPECT_NE(params_error_of(bad).find("'" + k + "'"), std::string::npos) << bad;
+    EXPECT_EQ(params_error_of("{\"evolution\": \"gegelati-1.4\", \"" + k + "\": 0}"), "");
+  }
 }
 
 }  // namespace

@@ -76,6 +76,8 @@ TrainParams train_params_from_json(const nlohmann::json& doc, const std::string&
   top.read("parentTournamentSize", p.parentTournamentSize, 1, kBig);
   top.read("actionProfileNiches", p.actionProfileNiches);
   top.read("pMirrorEdge", p.pMirrorEdge, 0.0, 1.0);
+  top.read("pTeamCrossover", p.pTeamCrossover, 0.0, 1.0);
+  top.read("pProgramCrossover", p.pProgramCrossover, 0.0, 1.0);
   top.read("instructions", p.instructions, 1, kOpcodeCount);
   for (std::size_t i = 0; i < p.instructions.size(); ++i) {
     const std::string& name = p.instructions[i];
@@ -125,23 +127,30 @@ TrainParams train_params_from_json(const nlohmann::json& doc, const std::string&
     throw ConfigError(origin +
                       ": field 'mutation.tpg.maxInitOutgoingEdges': greater than maxOutgoingEdges");
   check_mutations_terminate(p, origin);
-  if (p.evolution == EvolutionMode::kGegelati14 && p.parentTournamentSize != 1)
-    throw ConfigError(origin +
-                      ": field 'parentTournamentSize': GEGELATI 1.4.0 draws parents uniformly; "
-                      "tournaments need evolution 'tpg-explain'");
-  if (p.evolution == EvolutionMode::kGegelati14 && p.actionProfileNiches)
-    throw ConfigError(origin +
-                      ": field 'actionProfileNiches': GEGELATI 1.4.0 removes the worst roots "
-                      "whatever they do; niches need evolution 'tpg-explain'");
-  if (p.evolution == EvolutionMode::kGegelati14 && p.pMirrorEdge > 0)
-    throw ConfigError(origin +
-                      ": field 'pMirrorEdge': GEGELATI 1.4.0 adds copies of other teams' edges "
-                      "only; mirrored edges need evolution 'tpg-explain'");
-  if (p.evolution == EvolutionMode::kGegelati14 && !p.instructions.empty())
-    throw ConfigError(origin +
-                      ": field 'instructions': the gegelati-1.4 mode runs the study's 11 "
-                      "instructions; another set needs evolution 'tpg-explain'");
   if (p.evolution == EvolutionMode::kGegelati14) {
+    // tpg-explain's search keys: whether each is set away from its default, and why GEGELATI's
+    // rules cannot honour it.
+    const struct {
+      bool set;
+      const char* field;
+      const char* why;
+    } extensions[] = {
+        {p.parentTournamentSize != 1, "parentTournamentSize",
+         "GEGELATI 1.4.0 draws parents uniformly; tournaments need"},
+        {p.actionProfileNiches, "actionProfileNiches",
+         "GEGELATI 1.4.0 removes the worst roots whatever they do; niches need"},
+        {p.pMirrorEdge > 0, "pMirrorEdge",
+         "GEGELATI 1.4.0 adds copies of other teams' edges only; mirrored edges need"},
+        {p.pTeamCrossover > 0, "pTeamCrossover",
+         "GEGELATI 1.4.0 copies one parent per child; crossover needs"},
+        {p.pProgramCrossover > 0, "pProgramCrossover",
+         "GEGELATI 1.4.0 only mutates programs; crossover needs"},
+        {!p.instructions.empty(), "instructions",
+         "the gegelati-1.4 mode runs the study's 11 instructions; another set needs"}};
+    for (const auto& e : extensions)
+      if (e.set)
+        throw ConfigError(origin + ": field '" + e.field + "': " + e.why +
+                          " evolution 'tpg-explain'");
     // GEGELATI's constants are int32 drawn in [minConstValue, maxConstValue] (it reads the two
     // keys with asInt).
     for (const auto& [key, value] : {std::pair{"minConstValue", p.prog.minConstValue},
@@ -198,6 +207,8 @@ nlohmann::json train_params_to_json(const TrainParams& p) {
   if (p.actionProfileNiches) j["actionProfileNiches"] = true;
   if (!p.instructions.empty()) j["instructions"] = p.instructions;
   if (p.pMirrorEdge > 0) j["pMirrorEdge"] = p.pMirrorEdge;
+  if (p.pTeamCrossover > 0) j["pTeamCrossover"] = p.pTeamCrossover;
+  if (p.pProgramCrossover > 0) j["pProgramCrossover"] = p.pProgramCrossover;
   if (p.doValidation) {
     j["nbValidationEpisodes"] = p.nbValidationEpisodes;
     j["nbValidatedRootsPerGeneration"] = p.nbValidatedRootsPerGeneration;

@@ -82,6 +82,14 @@ struct TrainParams {
   // mirror (the drone forest without sector minima). 0, the default, draws nothing more than
   // every earlier run, and is not written in params.
   double pMirrorEdge = 0.0;
+  // tpg-explain's key: the probability that a child starts from two parents (crossover.hpp): the
+  // first parent's edges and the second's, cut back at random to maxOutgoingEdges, before the
+  // usual mutation. 0, the default, draws nothing more than every earlier run, and is not written.
+  double pTeamCrossover = 0.0;
+  // tpg-explain's key: the probability that a program mutation starts from a one-point crossover
+  // of the program with another drawn from the whole graph (crossover.hpp). 0, the default,
+  // draws nothing more than every earlier run, and is not written in params.
+  double pProgramCrossover = 0.0;
   TpgMutationParams tpg;
   ProgramMutationParams prog;
 

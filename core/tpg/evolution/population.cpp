@@ -5,6 +5,7 @@
 #include <set>
 
 #include "core/tpg/agent_file.hpp"
+#include "core/tpg/evolution/crossover.hpp"
 #include "core/tpg/evolution/gegelati_population.hpp"
 #include "core/tpg/evolution/random_index.hpp"
 #include "core/util/json_config.hpp"
@@ -314,7 +315,12 @@ void mutate_team(Population& pop, std::uint32_t child,
   }
   for (std::size_t e = 0; e < n; ++e) {
     if (!mutate[e]) continue;
-    const Program source = pop.graph.programs[pop.graph.teams[child].edges[e].program];
+    Program source = pop.graph.programs[pop.graph.teams[child].edges[e].program];
+    if (params.pProgramCrossover > 0 && rng.chance(params.pProgramCrossover)) {
+      const Program& donor =
+          pop.graph.programs[uniform_below<std::uint32_t>(rng, pop.graph.programs.size())];
+      source = cross_programs(source, donor, params.prog.maxProgramSize, rng);
+    }
     Program fresh = params.prog.pNewProgram > 0 && rng.chance(params.prog.pNewProgram)
                         ? random_program(pop.shape(), params.prog, rng)
                         : unique_mutation(pop, source, params, archive, rng);
@@ -361,6 +367,10 @@ int populate(Population& pop, const TrainParams& params, const Archive& archive,
        ++tries) {
     const std::uint32_t parent = draw_parent(pop, parents, params.parentTournamentSize, rng);
     Team copy = pop.graph.teams[parent];
+    if (params.pTeamCrossover > 0 && rng.chance(params.pTeamCrossover)) {
+      const std::uint32_t other = draw_parent(pop, parents, params.parentTournamentSize, rng);
+      cross_teams(copy, pop.graph.teams[other], params.tpg.maxOutgoingEdges, rng);
+    }
     const std::uint32_t child = pop.add_team(std::move(copy));
     mutate_team(pop, child, preexisting, params, archive, rng, mirror);
     // A child that points to a root team turns it into an inner team.

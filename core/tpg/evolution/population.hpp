@@ -70,7 +70,9 @@ Population initial_population(const TrainParams& params,
 // additions, then program mutations and destination changes. `preexisting` lists the teams that
 // existed before this generation's first copy (the only teams an edge may be sent to).
 // With params.pMirrorEdge above 0 and a `mirror`, an added edge is, with that probability, the
-// mirror of one of the child's own edges.
+// mirror of one of the child's own edges. With params.pProgramCrossover above 0, a program
+// mutation starts, with that probability, from cross_programs of the program and one drawn from
+// the whole graph.
 void mutate_team(Population& pop, std::uint32_t child,
                  const std::vector<std::uint32_t>& preexisting, const TrainParams& params,
                  const Archive& archive, Rng& rng, const EdgeMirror* mirror = nullptr);
@@ -82,6 +84,8 @@ std::uint32_t draw_parent(const Population& pop, const std::vector<std::uint32_t
 
 // Step 1 of a generation: adds mutated copies of root teams (draw_parent) until there are nbRoots
 // root teams. New and mutated programs are re-mutated until the archive finds them unique.
+// With params.pTeamCrossover above 0, a copy is, with that probability, crossed with a second
+// parent (cross_teams) before its mutation.
 // With evolution "gegelati-1.4" it follows GEGELATI's populateTPG (gegelati_population.hpp).
 // Returns, with "gegelati-1.4", how many new programs were accepted without the archive finding
 // them unique (the bounded re-mutation gave up; GEGELATI has no bound); 0 with the default rules.
