@@ -71,6 +71,7 @@ std::string write_params(const ScratchDir& dir, const std::string& variant) {
     p.pMirrorEdge = 0.5;
     p.pTeamCrossover = 0.5;
     p.pProgramCrossover = 0.5;
+    p.fitnessSharing = true;
   }
   const fs::path path = dir / ("params_" + variant + ".json");
   write_file_atomic(path, tpg::train_params_to_json(p).dump());

@@ -175,6 +175,32 @@ TEST(Selection, RemovalSparesNicheElites) {
   EXPECT_EQ(teams_to_remove(pop, p, {0, 1, 2, 3, 4}), (std::vector<std::uint32_t>{5}));
 }
 
+// fitnessSharing: a ranking replaces the scores (ties in root order as before).
+TEST(Selection, RemovalByARanking) {
+  TrainParams p = testing::params_in(EvolutionMode::kTpgExplain);
+  p.tpg.nbRoots = 8;
+  const Population pop = scored_roots({3, 1, 2, 1, 5, 2});
+  const std::vector<double> ranking{0.1, 0.9, 0.4, 0.2, 0.1, 0.8};
+  EXPECT_EQ(teams_to_remove(pop, p, {}, &ranking), (std::vector<std::uint32_t>{0, 4, 3, 2}));
+  EXPECT_EQ(teams_to_remove(pop, p, {0}, &ranking), (std::vector<std::uint32_t>{4, 3, 2, 5}));
+}
+
+// Shares of three forests: outcomes are scaled by each forest's lowest and highest score, then
+// divided by the forest's sum, so a forest few fly well is worth more to each of them.
+TEST(Selection, ForestShares) {
+  // Forest 0: -25, 100, 100 (outcomes 0, 1, 1); forest 1: 10, 10 (all equal: nothing to share);
+  // forest 2: 0, 50, 100 (0, 0.5, 1: shares 0, 1/3, 2/3); forest 3: one winner of four.
+  const std::vector<int> forest{0, 0, 0, 1, 1, 2, 2, 2, 3, 3, 3, 3};
+  const std::vector<double> score{-25, 100, 100, 10, 10, 0, 50, 100, -25, -25, -25, 100};
+  const std::vector<double> share = forest_shares(forest, score, 4);
+  const std::vector<double> expected{0, 0.5, 0.5, 0, 0, 0, 1.0 / 3, 2.0 / 3, 0, 0, 0, 1};
+  ASSERT_EQ(share.size(), expected.size());
+  for (std::size_t j = 0; j < share.size(); ++j) EXPECT_NEAR(share[j], expected[j], 1e-12) << j;
+  // A forest without an episode is no problem, and none at all gives none.
+  EXPECT_EQ(forest_shares({1}, {5}, 3), std::vector<double>{0.0});
+  EXPECT_TRUE(forest_shares({}, {}, 2).empty());
+}
+
 // A root's niche is its second most used action (ties to the lower id; -1 for a root that used a
 // single action); the elite of a niche is its best score, the first root of equal ones; roots
 // with no counts (not evaluated this generation) have no niche.

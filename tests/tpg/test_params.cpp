@@ -17,6 +17,21 @@ std::string params_error_of(const std::string& text) {
   return "";
 }
 
+// A tpg-explain key's refusals: `bad` is refused naming the key; `set` is refused with
+// GEGELATI's rules, naming it; `unset` (its default) is accepted with them.
+void expect_tpg_explain_key_checks(const std::string& key, const std::string& bad,
+                                   const std::string& set, const std::string& unset) {
+  const auto doc = [&](const std::string& value, bool gegelati) {
+    return std::string("{") + (gegelati ? "\"evolution\": \"gegelati-1.4\", " : "") + "\"" + key +
+           "\": " + value + "}";
+  };
+  EXPECT_NE(params_error_of(doc(bad, false)).find("'" + key + "'"), std::string::npos)
+      << doc(bad, false);
+  EXPECT_NE(params_error_of(doc(set, true)).find("'" + key + "'"), std::string::npos)
+      << doc(set, true);
+  EXPECT_EQ(params_error_of(doc(unset, true)), "") << doc(unset, true);
+}
+
 TEST(Params, StudyBestSettingLoads) {
   const TrainParams p =
       load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best.json");
@@ -92,32 +107,36 @@ TEST(Params, ValidationKeysOnlyWithDoValidation) {
   EXPECT_EQ(doubled.tpg.nbRoots, 576);
   doubled.tpg.nbRoots = p.tpg.nbRoots;
   EXPECT_EQ(train_params_to_json(doubled), written);
-  // The bundled dynamic agent's setting since issue 22 and the rows' variants: one change each.
-  const auto one_change = [&](const char* file, auto&& undo) {
-    TrainParams v = load_train_params(std::string(TPGX_SOURCE_DIR) + "/examples/params/" + file);
-    EXPECT_NE(train_params_to_json(v), written) << file;
-    undo(v);
-    EXPECT_EQ(train_params_to_json(v), written) << file;
-  };
-  one_change("study_best_validation_1152_roots.json", [&](TrainParams& v) {
-    EXPECT_EQ(v.tpg.nbRoots, 1152);
-    v.tpg.nbRoots = p.tpg.nbRoots;
-  });
-  one_change("study_best_validation_576_roots_tournament4.json", [&](TrainParams& v) {
-    EXPECT_EQ(v.parentTournamentSize, 4);
-    v.parentTournamentSize = 1;
-    v.tpg.nbRoots = p.tpg.nbRoots;
-  });
-  one_change("study_best_validation_576_roots_niches.json", [&](TrainParams& v) {
-    EXPECT_TRUE(v.actionProfileNiches);
-    v.actionProfileNiches = false;
-    v.tpg.nbRoots = p.tpg.nbRoots;
-  });
-  one_change("study_best_validation_576_roots_edges10.json", [&](TrainParams& v) {
-    EXPECT_EQ(v.tpg.maxOutgoingEdges, 10);
-    v.tpg.maxOutgoingEdges = 5;
-    v.tpg.nbRoots = p.tpg.nbRoots;
-  });
+  // The 1152-root setting: the same with four times the study's population.
+  TrainParams quadrupled = load_train_params(
+      std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best_validation_1152_roots.json");
+  EXPECT_EQ(quadrupled.tpg.nbRoots, 1152);
+  quadrupled.tpg.nbRoots = p.tpg.nbRoots;
+  EXPECT_EQ(train_params_to_json(quadrupled), written);
+  // Issue 22's rows: each variant is the 576-root setting with exactly one key changed or added.
+  doubled.tpg.nbRoots = 576;
+  const nlohmann::json base = train_params_to_json(doubled);
+  const std::pair<const char*, const char*> variants[] = {
+      {"tournament4", "/parentTournamentSize"},
+      {"niches", "/actionProfileNiches"},
+      {"edges10", "/mutation/tpg/maxOutgoingEdges"},
+      {"deep", "/mutation/tpg/pEdgeDestinationIsAction"},
+      {"program24", "/mutation/prog/maxProgramSize"},
+      {"deleted80", "/ratioDeletedRoots"},
+      {"validate40", "/nbValidatedRootsPerGeneration"},
+      {"min", "/instructions"},
+      {"mirror", "/pMirrorEdge"},
+      {"team_crossover", "/pTeamCrossover"},
+      {"program_crossover", "/pProgramCrossover"},
+      {"sharing", "/fitnessSharing"}};
+  for (const auto& [name, path] : variants) {
+    const std::string file = std::string(TPGX_SOURCE_DIR) +
+                             "/examples/params/study_best_validation_576_roots_" + name + ".json";
+    const nlohmann::json patch =
+        nlohmann::json::diff(base, train_params_to_json(load_train_params(file)));
+    ASSERT_EQ(patch.size(), 1u) << file << ": " << patch.dump();
+    EXPECT_EQ(patch[0]["path"], path) << file;
+  }
 }
 
 // "evolution" picks the rule set; the default is not written, so every other run's parameters
@@ -158,12 +177,7 @@ TEST(Params, ParentTournamentSizeKey) {
   const nlohmann::json written = train_params_to_json(p);
   EXPECT_EQ(written["parentTournamentSize"], 4);
   EXPECT_EQ(train_params_to_json(train_params_from_json(written, "x")), written);
-  EXPECT_NE(params_error_of(R"({"parentTournamentSize": 0})").find("'parentTournamentSize'"),
-            std::string::npos);
-  EXPECT_NE(params_error_of(R"({"evolution": "gegelati-1.4", "parentTournamentSize": 2})")
-                .find("'parentTournamentSize'"),
-            std::string::npos);
-  EXPECT_EQ(params_error_of(R"({"evolution": "gegelati-1.4", "parentTournamentSize": 1})"), "");
+  expect_tpg_explain_key_checks("parentTournamentSize", "0", "2", "1");
 }
 
 // instructions is tpg-explain's key: the study's set when absent (or given as the study's list,
@@ -225,12 +239,16 @@ TEST(Params, TpgExplainProbabilityKeys) {
     const nlohmann::json written = train_params_to_json(p);
     EXPECT_EQ(written[key], 0.5);
     EXPECT_EQ(train_params_to_json(train_params_from_json(written, "x")), written);
-    const std::string k(key);
-    for (const std::string& bad : {"{\"" + k + "\": 1.5}", "{\"" + k + "\": -0.1}",
-                                   "{\"evolution\": \"gegelati-1.4\", \"" + k + "\": 0.5}"})
-      EXPECT_NE(params_error_of(bad).find("'" + k + "'"), std::string::npos) << bad;
-    EXPECT_EQ(params_error_of("{\"evolution\": \"gegelati-1.4\", \"" + k + "\": 0}"), "");
+    expect_tpg_explain_key_checks(key, "1.5", "0.5", "0");
+    expect_tpg_explain_key_checks(key, "-0.1", "0.5", "0");
   }
+  // fitnessSharing, a switch: the same rules.
+  EXPECT_FALSE(study.fitnessSharing);
+  EXPECT_FALSE(study_written.contains("fitnessSharing"));
+  const TrainParams sharing = train_params_from_json(nlohmann::json{{"fitnessSharing", true}}, "x");
+  EXPECT_TRUE(sharing.fitnessSharing);
+  EXPECT_EQ(train_params_to_json(sharing)["fitnessSharing"], true);
+  expect_tpg_explain_key_checks("fitnessSharing", "1", "true", "false");
 }
 
 }  // namespace

@@ -52,6 +52,35 @@ TEST(Training, SameSeedSameAgentAtOneAndTwoThreads) {
   EXPECT_EQ(train_text(1, 6), train_text(2, 6));
 }
 
+// Runs `make_setup`'s training for 6 generations at 2 threads, checks 1 thread and a resume from
+// generation 3 (saved at 2 threads, continued at 1) give the same agent file, and returns it.
+template <class MakeSetup>
+std::string deterministic_and_resumable(MakeSetup make_setup, const std::string& name) {
+  const auto text = [&](int threads) {
+    tpg::Trainer t(make_setup(threads));
+    for (int g = 0; g < 6; ++g) t.run_generation();
+    return tpg::agent_file_text(t.best_agent());
+  };
+  const std::string two_threads = text(2);
+  EXPECT_EQ(text(1), two_threads) << name;
+  const fs::path dir = fs::temp_directory_path() / ("tpgx_" + name + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  {
+    tpg::Trainer t(make_setup(2));
+    for (int g = 0; g < 3; ++g) t.run_generation();
+    t.save_checkpoint(dir / "ck.cbor");
+  }
+  tpg::Trainer resumed(make_setup(1));
+  resumed.load_checkpoint(dir / "ck.cbor");
+  for (int g = 3; g < 6; ++g) resumed.run_generation();
+  EXPECT_EQ(tpg::agent_file_text(resumed.best_agent()), two_threads) << name;
+  // A checkpoint of the default rules' run is refused (its parameters differ).
+  tpg::Trainer other(tiny_setup(1));
+  EXPECT_THROW(other.load_checkpoint(dir / "ck.cbor"), ConfigError) << name;
+  fs::remove_all(dir);
+  return two_threads;
+}
+
 // The same determinism and resume guarantees with GEGELATI's rules (evolution "gegelati-1.4"),
 // whose populations also keep records of action vertices and may keep an action as best root.
 tpg::TrainerSetup gegelati_setup(int threads) {
@@ -60,33 +89,26 @@ tpg::TrainerSetup gegelati_setup(int threads) {
   return s;
 }
 
-std::string gegelati_text(int threads, int generations) {
-  tpg::Trainer t(gegelati_setup(threads));
-  for (int g = 0; g < generations; ++g) t.run_generation();
-  return tpg::agent_file_text(t.best_agent());
+TEST(Training, GegelatiRulesSameAgentAtOneAndTwoThreadsAndAfterResume) {
+  const std::string agent = deterministic_and_resumable(gegelati_setup, "gegelati_");
+  EXPECT_NE(agent, train_text(2, 6)) << "the rule sets evolve different agents";
+  EXPECT_NE(agent.find("gegelati-1.4"), std::string::npos) << "recorded in provenance";
+  tpg::Trainer t(gegelati_setup(1));
+  for (int g = 0; g < 3; ++g) t.run_generation();
+  EXPECT_EQ(t.population().action_records.size(), 40u);
 }
 
-TEST(Training, GegelatiRulesSameAgentAtOneAndTwoThreadsAndAfterResume) {
-  const std::string two_threads = gegelati_text(2, 6);
-  EXPECT_EQ(gegelati_text(1, 6), two_threads);
-  EXPECT_NE(two_threads, train_text(2, 6)) << "the rule sets evolve different agents";
-  EXPECT_NE(two_threads.find("gegelati-1.4"), std::string::npos) << "recorded in provenance";
-  const fs::path dir = fs::temp_directory_path() / ("tpgx_gegelati_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  {
-    tpg::Trainer t(gegelati_setup(2));
-    for (int g = 0; g < 3; ++g) t.run_generation();
-    EXPECT_EQ(t.population().action_records.size(), 40u);
-    t.save_checkpoint(dir / "ck.cbor");
-  }
-  tpg::Trainer resumed(gegelati_setup(1));
-  resumed.load_checkpoint(dir / "ck.cbor");
-  for (int g = 3; g < 6; ++g) resumed.run_generation();
-  EXPECT_EQ(tpg::agent_file_text(resumed.best_agent()), two_threads);
-  // A checkpoint of the other rule set is refused (its parameters differ).
-  tpg::Trainer other(tiny_setup(1));
-  EXPECT_THROW(other.load_checkpoint(dir / "ck.cbor"), ConfigError);
-  fs::remove_all(dir);
+// fitnessSharing's shares live in the checkpoint (`fitness_shares`), so a resumed run ranks as
+// the uninterrupted one.
+TEST(Training, FitnessSharingSameAgentAtOneAndTwoThreadsAndAfterResume) {
+  const auto sharing_setup = [](int threads) {
+    tpg::TrainerSetup s = tiny_setup(threads);
+    s.params.fitnessSharing = true;
+    return s;
+  };
+  const std::string agent = deterministic_and_resumable(sharing_setup, "sharing_");
+  EXPECT_NE(agent, train_text(2, 6)) << "sharing ranks the roots otherwise";
+  EXPECT_NE(agent.find("\"fitnessSharing\": true"), std::string::npos) << "recorded in provenance";
 }
 
 TEST(Training, BestScoreImprovesOnATinyConfiguration) {

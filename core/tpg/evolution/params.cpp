@@ -78,6 +78,7 @@ TrainParams train_params_from_json(const nlohmann::json& doc, const std::string&
   top.read("pMirrorEdge", p.pMirrorEdge, 0.0, 1.0);
   top.read("pTeamCrossover", p.pTeamCrossover, 0.0, 1.0);
   top.read("pProgramCrossover", p.pProgramCrossover, 0.0, 1.0);
+  top.read("fitnessSharing", p.fitnessSharing);
   top.read("instructions", p.instructions, 1, kOpcodeCount);
   for (std::size_t i = 0; i < p.instructions.size(); ++i) {
     const std::string& name = p.instructions[i];
@@ -145,6 +146,8 @@ TrainParams train_params_from_json(const nlohmann::json& doc, const std::string&
          "GEGELATI 1.4.0 copies one parent per child; crossover needs"},
         {p.pProgramCrossover > 0, "pProgramCrossover",
          "GEGELATI 1.4.0 only mutates programs; crossover needs"},
+        {p.fitnessSharing, "fitnessSharing",
+         "GEGELATI 1.4.0 ranks roots by their mean score; fitness sharing needs"},
         {!p.instructions.empty(), "instructions",
          "the gegelati-1.4 mode runs the study's 11 instructions; another set needs"}};
     for (const auto& e : extensions)
@@ -209,6 +212,7 @@ nlohmann::json train_params_to_json(const TrainParams& p) {
   if (p.pMirrorEdge > 0) j["pMirrorEdge"] = p.pMirrorEdge;
   if (p.pTeamCrossover > 0) j["pTeamCrossover"] = p.pTeamCrossover;
   if (p.pProgramCrossover > 0) j["pProgramCrossover"] = p.pProgramCrossover;
+  if (p.fitnessSharing) j["fitnessSharing"] = true;
   if (p.doValidation) {
     j["nbValidationEpisodes"] = p.nbValidationEpisodes;
     j["nbValidatedRootsPerGeneration"] = p.nbValidatedRootsPerGeneration;

@@ -90,6 +90,10 @@ struct TrainParams {
   // of the program with another drawn from the whole graph (crossover.hpp). 0, the default,
   // draws nothing more than every earlier run, and is not written in params.
   double pProgramCrossover = 0.0;
+  // tpg-explain's key: when true, the removal step ranks roots by fitness sharing
+  // (selection_rules.hpp, forest_shares) instead of their mean score. False, the default, is
+  // every earlier run's removal, and is not written in params.
+  bool fitnessSharing = false;
   TpgMutationParams tpg;
   ProgramMutationParams prog;
 

@@ -2,19 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 namespace tpgx::tpg {
 
 std::vector<std::uint32_t> teams_to_remove(const Population& pop, const TrainParams& params,
-                                           const std::vector<std::uint32_t>& spared) {
+                                           const std::vector<std::uint32_t>& spared,
+                                           const std::vector<double>* ranking) {
   std::vector<std::uint32_t> roots = pop.root_teams();
   std::erase_if(roots, [&](std::uint32_t r) {
     return std::find(spared.begin(), spared.end(), r) != spared.end();
   });
-  std::stable_sort(roots.begin(), roots.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return pop.teams[a].score() < pop.teams[b].score();
-  });
+  const auto rank = [&](std::uint32_t t) { return ranking ? (*ranking)[t] : pop.teams[t].score(); };
+  std::stable_sort(roots.begin(), roots.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return rank(a) < rank(b); });
   std::size_t count =
       static_cast<std::size_t>(std::floor(params.ratioDeletedRoots * params.tpg.nbRoots));
   // A spared root stays, so the default rules' last root may go then.
@@ -74,6 +76,29 @@ std::optional<VertexRef> best_root_candidate(const Population& pop, EvolutionMod
 
 bool replaces_kept_root(const Population& pop, std::optional<VertexRef> kept, VertexRef candidate) {
   return !kept || pop.record_of(candidate).score() > pop.record_of(*kept).score();
+}
+
+std::vector<double> forest_shares(const std::vector<int>& forest, const std::vector<double>& score,
+                                  int nb_forests) {
+  const auto n = static_cast<std::size_t>(nb_forests);
+  std::vector<double> lo(n, std::numeric_limits<double>::infinity());
+  std::vector<double> hi(n, -std::numeric_limits<double>::infinity());
+  for (std::size_t j = 0; j < forest.size(); ++j) {
+    const auto f = static_cast<std::size_t>(forest[j]);
+    lo[f] = std::min(lo[f], score[j]);
+    hi[f] = std::max(hi[f], score[j]);
+  }
+  std::vector<double> share(forest.size(), 0.0), total(n, 0.0);
+  for (std::size_t j = 0; j < forest.size(); ++j) {
+    const auto f = static_cast<std::size_t>(forest[j]);
+    share[j] = hi[f] > lo[f] ? (score[j] - lo[f]) / (hi[f] - lo[f]) : 0.0;
+    total[f] += share[j];
+  }
+  for (std::size_t j = 0; j < forest.size(); ++j) {
+    const double t = total[static_cast<std::size_t>(forest[j])];
+    share[j] = t > 0 ? share[j] / t : 0.0;
+  }
+  return share;
 }
 
 }  // namespace tpgx::tpg

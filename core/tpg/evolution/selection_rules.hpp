@@ -17,8 +17,20 @@ namespace tpgx::tpg {
 // one root team; GEGELATI's may remove them all (its next populate then re-creates the graph).
 // Roots in `spared` are never taken: the count comes from the other roots (all of them, and no
 // more, when they are fewer).
+// With `ranking` (one value per team of the graph), roots are ranked by it instead of their mean
+// training score (fitnessSharing).
 std::vector<std::uint32_t> teams_to_remove(const Population& pop, const TrainParams& params,
-                                           const std::vector<std::uint32_t>& spared = {});
+                                           const std::vector<std::uint32_t>& spared = {},
+                                           const std::vector<double>* ranking = nullptr);
+
+// fitnessSharing: each episode's share of its forest. An episode's outcome is its score scaled
+// to [0, 1] by the lowest and highest score of the generation's episodes on the same forest (0
+// for all of them when they are equal); its share is its outcome over the sum of the outcomes on
+// that forest. A forest that many roots fly well is worth little to each of them, one that few
+// fly well is worth much to those few (Kelly and Heywood's TPG). `forest[j]` in [0, nb_forests)
+// is episode j's forest.
+std::vector<double> forest_shares(const std::vector<int>& forest, const std::vector<double>& score,
+                                  int nb_forests);
 
 // actionProfileNiches: a root's niche is the action it chose second most often this generation
 // (ties to the lower action id; -1 when it chose one action only): for a root that mostly flies

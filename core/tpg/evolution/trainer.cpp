@@ -53,6 +53,29 @@ std::vector<std::uint32_t> niche_elites_of(const Population& pop, const std::vec
   return niche_elites(pop, roots, counts);
 }
 
+// fitnessSharing: adds this generation's shares of every evaluated root team to `shares`.
+void add_shares(std::map<std::uint64_t, SharedRecord>& shares, const std::vector<Job>& jobs,
+                const std::vector<EpisodeResult>& results, int nb_forests) {
+  // Root teams only: the default rules have no action roots (and gegelati-1.4 refuses the key).
+  std::vector<int> forest;
+  std::vector<double> score;
+  std::vector<std::uint64_t> uid;
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    if (!jobs[j].root.is_team()) continue;
+    forest.push_back(jobs[j].iteration);
+    score.push_back(results[j].score);
+    uid.push_back(jobs[j].record->uid);
+  }
+  const std::vector<double> share = forest_shares(forest, score, nb_forests);
+  std::map<std::uint64_t, double> generation;
+  for (std::size_t j = 0; j < share.size(); ++j) generation[uid[j]] += share[j];
+  for (const auto& [id, sum] : generation) {
+    SharedRecord& rec = shares[id];
+    rec.sum += sum;
+    rec.generations += 1;
+  }
+}
+
 // The jobs this process runs (all of them when it is alone).
 bool runs_here(const JobDistribution* distribution, std::size_t job) {
   return !distribution || distribution->owner(job) == distribution->rank();
@@ -280,6 +303,7 @@ void Trainer::evaluate(GenerationReport& report) {
     }
   }
   archive_.add(observations, records);
+  if (p.fitnessSharing) add_shares(shares_, jobs, results, p.nbIterationsPerPolicyEvaluation);
   if (p.actionProfileNiches) {
     spared_ = niche_elites_of(population_, jobs, results);
     report.niche_elites = static_cast<int>(spared_.size());
@@ -300,8 +324,21 @@ void Trainer::evaluate(GenerationReport& report) {
 }
 
 void Trainer::decimate() {
-  population_.remove_teams(teams_to_remove(population_, setup_.params, spared_));
+  if (!setup_.params.fitnessSharing) {
+    population_.remove_teams(teams_to_remove(population_, setup_.params, spared_));
+    spared_.clear();
+    return;
+  }
+  // A root never evaluated has no share and ranks lowest, as an unscored root does by score.
+  std::vector<double> ranking(population_.teams.size(), -1e300);
+  for (std::size_t t = 0; t < ranking.size(); ++t)
+    if (const auto it = shares_.find(population_.teams[t].uid); it != shares_.end())
+      ranking[t] = it->second.sum / it->second.generations;
+  population_.remove_teams(teams_to_remove(population_, setup_.params, spared_, &ranking));
   spared_.clear();
+  std::set<std::uint64_t> alive;
+  for (const TeamRecord& rec : population_.teams) alive.insert(rec.uid);
+  std::erase_if(shares_, [&](const auto& entry) { return !alive.count(entry.first); });
 }
 
 double Trainer::best_score() const {

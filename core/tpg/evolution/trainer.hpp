@@ -79,6 +79,13 @@ CheckpointContents read_checkpoint_contents(const std::filesystem::path& path);
 // initial_population when present) and the root's training record (score, evaluations).
 nlohmann::json run_provenance(const nlohmann::json& run, const TeamRecord& root);
 
+// fitnessSharing: the sum of a root's shares (forest_shares) over the generations it was
+// evaluated in, and their count; the removal ranks by their ratio.
+struct SharedRecord {
+  double sum = 0.0;
+  int generations = 0;
+};
+
 class Trainer {
  public:
   explicit Trainer(TrainerSetup setup);
@@ -132,6 +139,8 @@ class Trainer {
   // actionProfileNiches: the roots the removal spares (niche_elites); set by evaluate, used once
   // by decimate.
   std::vector<std::uint32_t> spared_;  // team indices
+  // fitnessSharing: per living root's uid, its shares (SharedRecord).
+  std::map<std::uint64_t, SharedRecord> shares_;
 
   // doValidation state. A team never changes after it is made, so its validation score is
   // computed once (kept while the team lives). The kept root's policy is copied when chosen: the

@@ -47,6 +47,11 @@ void Trainer::save_checkpoint(const std::filesystem::path& path) const {
                           {"best_uid", best_uid_},
                           {"best_score", best_score_},
                           {"best_generation", best_generation_}});
+  if (setup_.params.fitnessSharing) {
+    nlohmann::json shares = nlohmann::json::array();
+    for (const auto& [uid, rec] : shares_) shares.push_back({uid, rec.sum, rec.generations});
+    j["fitness_shares"] = shares;
+  }
   if (setup_.params.doValidation) {
     nlohmann::json scores = nlohmann::json::array();
     for (const auto& [uid, score] : validation_scores_) scores.push_back({uid, score});
@@ -126,6 +131,22 @@ void Trainer::load_checkpoint(const std::filesystem::path& path) {
   best_score_ = read_score(in["best_score"]);
   best_generation_ = read_int(in["best_generation"], -1, generation_);
   initial_population_ = in.has("initial_population") ? j["initial_population"] : nlohmann::json();
+  shares_.clear();
+  if (setup_.params.fitnessSharing) {
+    const JsonReader shares = in["fitness_shares"];
+    for (std::size_t i = 0, n = shares.array_size(); i < n; ++i) {
+      const JsonReader entry = shares.at(i);
+      if (entry.array_size() != 3)
+        entry.fail("expected [uid, sum of shares, generations]" + entry.got());
+      const double sum = read_score(entry.at(1));
+      if (sum < 0) entry.at(1).fail("a sum of shares is at least 0" + entry.at(1).got());
+      if (!shares_
+               .emplace(entry.at(0).uint64(),
+                        SharedRecord{sum, read_int(entry.at(2), 1, kMaxGeneration)})
+               .second)
+        entry.at(0).fail("uid appears twice");
+    }
+  }
   if (setup_.params.doValidation) {
     const JsonReader v = in["validation"];
     validation_scores_.clear();
@@ -191,6 +212,7 @@ void Trainer::start_from_populations(const std::vector<std::filesystem::path>& c
   best_score_ = -1e300;
   best_generation_ = -1;
   validation_scores_.clear();
+  shares_.clear();
   validated_best_.reset();
   validated_best_score_ = -1e300;
   validated_best_generation_ = -1;
