@@ -288,6 +288,41 @@ TEST(BadInputs, DamagedTpgCheckpointsAreRefused) {
   EXPECT_NO_THROW((void)tpg::read_checkpoint_contents(good));
 }
 
+// fitnessSharing's `fitness_shares`: [uid, sum of shares, generations] per living root.
+TEST(BadInputs, DamagedFitnessSharesAreRefused) {
+  const ScratchDir dir("bad_tpg_shares");
+  const fs::path good = dir / "good.cbor";
+  const auto sharing_setup = [] {
+    tpg::TrainerSetup s = tiny_tpg_setup();
+    s.params.fitnessSharing = true;
+    return s;
+  };
+  {
+    tpg::Trainer t(sharing_setup());
+    t.run_generation();
+    t.run_generation();
+    t.save_checkpoint(good);
+  }
+  const json valid = read_cbor(good);
+  ASSERT_GE(valid["fitness_shares"].size(), 2u) << "the rows below need two shares";
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<Row<json>> rows = {
+      {"shares missing", [](json& j) { j.erase("fitness_shares"); }, "field 'fitness_shares'"},
+      {"share of two", [](json& j) { j["fitness_shares"][0].erase(2); }, "fitness_shares[0]"},
+      {"negative sum", [](json& j) { j["fitness_shares"][0][1] = -0.5; }, "fitness_shares[0][1]"},
+      {"NaN sum", [&](json& j) { j["fitness_shares"][0][1] = nan; }, "fitness_shares[0][1]"},
+      {"no generation", [](json& j) { j["fitness_shares"][0][2] = 0; }, "fitness_shares[0][2]"},
+      {"uid twice", [](json& j) { j["fitness_shares"][1][0] = j["fitness_shares"][0][0]; },
+       "appears twice"},
+  };
+  expect_rows_refused<json>(rows, valid, dir / "damaged.cbor", as_cbor, [&](const fs::path& f) {
+    tpg::Trainer t(sharing_setup());
+    t.load_checkpoint(f);
+  });
+  tpg::Trainer t(sharing_setup());
+  EXPECT_NO_THROW(t.load_checkpoint(good));
+}
+
 TEST(BadInputs, DeeplyNestedCheckpointIsRefusedOnLoad) {
   const ScratchDir dir("deep_checkpoint");
   const fs::path file = dir / "deep.cbor";

@@ -140,10 +140,9 @@ void Trainer::load_checkpoint(const std::filesystem::path& path) {
         entry.fail("expected [uid, sum of shares, generations]" + entry.got());
       const double sum = read_score(entry.at(1));
       if (sum < 0) entry.at(1).fail("a sum of shares is at least 0" + entry.at(1).got());
-      if (!shares_
-               .emplace(entry.at(0).uint64(),
-                        SharedRecord{sum, read_int(entry.at(2), 1, kMaxGeneration)})
-               .second)
+      const std::uint64_t uid = entry.at(0).uint64();
+      const int generations = read_int(entry.at(2), 1, kMaxGeneration);
+      if (!shares_.emplace(uid, SharedRecord{sum, generations}).second)
         entry.at(0).fail("uid appears twice");
     }
   }
