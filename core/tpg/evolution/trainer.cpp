@@ -76,6 +76,14 @@ void add_shares(std::map<std::uint64_t, SharedRecord>& shares, const std::vector
   }
 }
 
+// Drops the entries (by team uid) of teams no longer in `pop`: a removed team never returns.
+template <class Value>
+void forget_removed_teams(std::map<std::uint64_t, Value>& by_uid, const Population& pop) {
+  std::set<std::uint64_t> alive;
+  for (const TeamRecord& rec : pop.teams) alive.insert(rec.uid);
+  std::erase_if(by_uid, [&](const auto& entry) { return !alive.count(entry.first); });
+}
+
 // The jobs this process runs (all of them when it is alone).
 bool runs_here(const JobDistribution* distribution, std::size_t job) {
   return !distribution || distribution->owner(job) == distribution->rank();
@@ -151,9 +159,7 @@ void Trainer::keep_best_by_training_score() {
 
 void Trainer::validate(GenerationReport& report) {
   const TrainParams& p = setup_.params;
-  std::set<std::uint64_t> alive;
-  for (const TeamRecord& rec : population_.teams) alive.insert(rec.uid);
-  std::erase_if(validation_scores_, [&](const auto& entry) { return !alive.count(entry.first); });
+  forget_removed_teams(validation_scores_, population_);
 
   std::vector<std::uint32_t> candidates;
   for (std::uint32_t r : population_.root_teams()) {
@@ -324,21 +330,17 @@ void Trainer::evaluate(GenerationReport& report) {
 }
 
 void Trainer::decimate() {
-  if (!setup_.params.fitnessSharing) {
-    population_.remove_teams(teams_to_remove(population_, setup_.params, spared_));
-    spared_.clear();
-    return;
-  }
-  // A root never evaluated has no share and ranks lowest, as an unscored root does by score.
-  std::vector<double> ranking(population_.teams.size(), -1e300);
+  const bool sharing = setup_.params.fitnessSharing;
+  // fitnessSharing: a root never evaluated has no share and ranks lowest, as an unscored root
+  // does by score.
+  std::vector<double> ranking(sharing ? population_.teams.size() : 0, -1e300);
   for (std::size_t t = 0; t < ranking.size(); ++t)
     if (const auto it = shares_.find(population_.teams[t].uid); it != shares_.end())
       ranking[t] = it->second.sum / it->second.generations;
-  population_.remove_teams(teams_to_remove(population_, setup_.params, spared_, &ranking));
+  population_.remove_teams(
+      teams_to_remove(population_, setup_.params, spared_, sharing ? &ranking : nullptr));
   spared_.clear();
-  std::set<std::uint64_t> alive;
-  for (const TeamRecord& rec : population_.teams) alive.insert(rec.uid);
-  std::erase_if(shares_, [&](const auto& entry) { return !alive.count(entry.first); });
+  if (sharing) forget_removed_teams(shares_, population_);
 }
 
 double Trainer::best_score() const {
