@@ -196,6 +196,12 @@ TEST(Selection, ForestShares) {
   const std::vector<double> expected{0, 0.5, 0.5, 0, 0, 0, 1.0 / 3, 2.0 / 3, 0, 0, 0, 1};
   ASSERT_EQ(share.size(), expected.size());
   for (std::size_t j = 0; j < share.size(); ++j) EXPECT_NEAR(share[j], expected[j], 1e-12) << j;
+  // Cubed (fitnessSharingExponent 3): each share to the third power, forest by forest.
+  const std::vector<double> cubed = forest_shares(forest, score, 4, 3.0);
+  const std::vector<double> expected_cubed{0, 0.125, 0.125, 0, 0, 0, 1.0 / 27, 8.0 / 27, 0, 0, 0, 1};
+  ASSERT_EQ(cubed.size(), expected_cubed.size());
+  for (std::size_t j = 0; j < cubed.size(); ++j)
+    EXPECT_NEAR(cubed[j], expected_cubed[j], 1e-12) << j;
   // A forest without an episode is no problem, and none at all gives none.
   EXPECT_EQ(forest_shares({1}, {5}, 3), std::vector<double>{0.0});
   EXPECT_TRUE(forest_shares({}, {}, 2).empty());

@@ -137,6 +137,15 @@ TEST(Params, ValidationKeysOnlyWithDoValidation) {
     ASSERT_EQ(patch.size(), 1u) << file << ": " << patch.dump();
     EXPECT_EQ(patch[0]["path"], path) << file;
   }
+  // Cubed shares: the sharing setting with one key added.
+  const std::string prefix =
+      std::string(TPGX_SOURCE_DIR) + "/examples/params/study_best_validation_576_roots_sharing";
+  const nlohmann::json cubed =
+      nlohmann::json::diff(train_params_to_json(load_train_params(prefix + ".json")),
+                           train_params_to_json(load_train_params(prefix + "_cubed.json")));
+  ASSERT_EQ(cubed.size(), 1u) << cubed.dump();
+  EXPECT_EQ(cubed[0]["path"], "/fitnessSharingExponent");
+  EXPECT_EQ(cubed[0]["value"], 3.0);
 }
 
 // "evolution" picks the rule set; the default is not written, so every other run's parameters
@@ -249,6 +258,19 @@ TEST(Params, TpgExplainProbabilityKeys) {
   EXPECT_TRUE(sharing.fitnessSharing);
   EXPECT_EQ(train_params_to_json(sharing)["fitnessSharing"], true);
   expect_tpg_explain_key_checks("fitnessSharing", "1", "true", "false");
+  // fitnessSharingExponent: 1 (not written) unless set, with fitnessSharing only.
+  EXPECT_DOUBLE_EQ(study.fitnessSharingExponent, 1.0);
+  EXPECT_FALSE(train_params_to_json(sharing).contains("fitnessSharingExponent"));
+  const nlohmann::json cubed_doc = {{"fitnessSharing", true}, {"fitnessSharingExponent", 3}};
+  const TrainParams cubed = train_params_from_json(cubed_doc, "x");
+  EXPECT_DOUBLE_EQ(cubed.fitnessSharingExponent, 3.0);
+  const nlohmann::json cubed_written = train_params_to_json(cubed);
+  EXPECT_EQ(cubed_written["fitnessSharingExponent"], 3.0);
+  EXPECT_EQ(train_params_to_json(train_params_from_json(cubed_written, "x")), cubed_written);
+  EXPECT_NE(params_error_of(R"({"fitnessSharingExponent": 3})").find("needs \"fitnessSharing\""),
+            std::string::npos);
+  EXPECT_EQ(params_error_of(R"({"fitnessSharing": true, "fitnessSharingExponent": 1})"), "");
+  expect_tpg_explain_key_checks("fitnessSharingExponent", "20", "3", "1");
 }
 
 }  // namespace

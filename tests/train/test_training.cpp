@@ -111,6 +111,23 @@ TEST(Training, FitnessSharingSameAgentAtOneAndTwoThreadsAndAfterResume) {
   EXPECT_NE(agent.find("\"fitnessSharing\": true"), std::string::npos) << "recorded in provenance";
 }
 
+// Cubed shares (fitnessSharingExponent 3) rank otherwise again, as deterministically.
+TEST(Training, CubedSharesSameAgentAtOneAndTwoThreadsAndAfterResume) {
+  const auto setup = [](int threads, double exponent) {
+    tpg::TrainerSetup s = tiny_setup(threads);
+    s.params.fitnessSharing = true;
+    s.params.fitnessSharingExponent = exponent;
+    return s;
+  };
+  const std::string cubed =
+      deterministic_and_resumable([&](int threads) { return setup(threads, 3.0); }, "cubed_");
+  tpg::Trainer plain(setup(2, 1.0));
+  for (int g = 0; g < 6; ++g) plain.run_generation();
+  EXPECT_NE(cubed, tpg::agent_file_text(plain.best_agent())) << "cubing changes the ranking";
+  EXPECT_NE(cubed.find("\"fitnessSharingExponent\": 3.0"), std::string::npos)
+      << "recorded in provenance";
+}
+
 TEST(Training, BestScoreImprovesOnATinyConfiguration) {
   tpg::Trainer t(tiny_setup(2));
   const double first = t.run_generation().best_score;

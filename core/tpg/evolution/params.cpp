@@ -79,6 +79,9 @@ TrainParams train_params_from_json(const nlohmann::json& doc, const std::string&
   top.read("pTeamCrossover", p.pTeamCrossover, 0.0, 1.0);
   top.read("pProgramCrossover", p.pProgramCrossover, 0.0, 1.0);
   top.read("fitnessSharing", p.fitnessSharing);
+  top.read("fitnessSharingExponent", p.fitnessSharingExponent, 0.1, 10.0);
+  if (p.fitnessSharingExponent != 1.0 && !p.fitnessSharing)
+    top.fail("fitnessSharingExponent", "needs \"fitnessSharing\": true");
   top.read("instructions", p.instructions, 1, kOpcodeCount);
   for (std::size_t i = 0; i < p.instructions.size(); ++i) {
     const std::string& name = p.instructions[i];
@@ -213,6 +216,7 @@ nlohmann::json train_params_to_json(const TrainParams& p) {
   if (p.pTeamCrossover > 0) j["pTeamCrossover"] = p.pTeamCrossover;
   if (p.pProgramCrossover > 0) j["pProgramCrossover"] = p.pProgramCrossover;
   if (p.fitnessSharing) j["fitnessSharing"] = true;
+  if (p.fitnessSharingExponent != 1.0) j["fitnessSharingExponent"] = p.fitnessSharingExponent;
   if (p.doValidation) {
     j["nbValidationEpisodes"] = p.nbValidationEpisodes;
     j["nbValidatedRootsPerGeneration"] = p.nbValidatedRootsPerGeneration;

@@ -94,6 +94,11 @@ struct TrainParams {
   // (selection_rules.hpp, forest_shares) instead of their mean score. False, the default, is
   // every earlier run's removal, and is not written in params.
   bool fitnessSharing = false;
+  // tpg-explain's key, with fitnessSharing only: each episode's share is raised to this power
+  // before a root's shares are summed. Kelly and Heywood's TPG cubes the shares (3), which
+  // favours a root that owns a few forests over one that shares many. 1, the default, is the
+  // plain sum, and is not written in params.
+  double fitnessSharingExponent = 1.0;
   TpgMutationParams tpg;
   ProgramMutationParams prog;
 

@@ -79,7 +79,7 @@ bool replaces_kept_root(const Population& pop, std::optional<VertexRef> kept, Ve
 }
 
 std::vector<double> forest_shares(const std::vector<int>& forest, const std::vector<double>& score,
-                                  int nb_forests) {
+                                  int nb_forests, double exponent) {
   const auto n = static_cast<std::size_t>(nb_forests);
   std::vector<double> lo(n, std::numeric_limits<double>::infinity());
   std::vector<double> hi(n, -std::numeric_limits<double>::infinity());
@@ -97,6 +97,8 @@ std::vector<double> forest_shares(const std::vector<int>& forest, const std::vec
   for (std::size_t j = 0; j < forest.size(); ++j) {
     const double t = total[static_cast<std::size_t>(forest[j])];
     share[j] = t > 0 ? share[j] / t : 0.0;
+    // pow(x, 1) is x, but the default path stays free of it.
+    if (exponent != 1.0) share[j] = std::pow(share[j], exponent);
   }
   return share;
 }

@@ -28,9 +28,10 @@ std::vector<std::uint32_t> teams_to_remove(const Population& pop, const TrainPar
 // for all of them when they are equal); its share is its outcome over the sum of the outcomes on
 // that forest. A forest that many roots fly well is worth little to each of them, one that few
 // fly well is worth much to those few (Kelly and Heywood's TPG). `forest[j]` in [0, nb_forests)
-// is episode j's forest.
+// is episode j's forest. Each share is then raised to `exponent` (fitnessSharingExponent; Kelly
+// and Heywood cube it, which favours the few roots that own a forest over many that share it).
 std::vector<double> forest_shares(const std::vector<int>& forest, const std::vector<double>& score,
-                                  int nb_forests);
+                                  int nb_forests, double exponent = 1.0);
 
 // actionProfileNiches: a root's niche is the action it chose second most often this generation
 // (ties to the lower action id; -1 when it chose one action only): for a root that mostly flies

@@ -53,9 +53,10 @@ std::vector<std::uint32_t> niche_elites_of(const Population& pop, const std::vec
   return niche_elites(pop, roots, counts);
 }
 
-// fitnessSharing: adds this generation's shares of every evaluated root team to `shares`.
+// fitnessSharing: adds this generation's shares of every evaluated root team to `shares`, each
+// raised to `exponent` (fitnessSharingExponent).
 void add_shares(std::map<std::uint64_t, SharedRecord>& shares, const std::vector<Job>& jobs,
-                const std::vector<EpisodeResult>& results, int nb_forests) {
+                const std::vector<EpisodeResult>& results, int nb_forests, double exponent) {
   // Root teams only: the default rules have no action roots (and gegelati-1.4 refuses the key).
   std::vector<int> forest;
   std::vector<double> score;
@@ -66,7 +67,7 @@ void add_shares(std::map<std::uint64_t, SharedRecord>& shares, const std::vector
     score.push_back(results[j].score);
     uid.push_back(jobs[j].record->uid);
   }
-  const std::vector<double> share = forest_shares(forest, score, nb_forests);
+  const std::vector<double> share = forest_shares(forest, score, nb_forests, exponent);
   std::map<std::uint64_t, double> generation;
   for (std::size_t j = 0; j < share.size(); ++j) generation[uid[j]] += share[j];
   for (const auto& [id, sum] : generation) {
@@ -309,7 +310,8 @@ void Trainer::evaluate(GenerationReport& report) {
     }
   }
   archive_.add(observations, records);
-  if (p.fitnessSharing) add_shares(shares_, jobs, results, p.nbIterationsPerPolicyEvaluation);
+  if (p.fitnessSharing) add_shares(shares_, jobs, results, p.nbIterationsPerPolicyEvaluation,
+                                     p.fitnessSharingExponent);
   if (p.actionProfileNiches) {
     spared_ = niche_elites_of(population_, jobs, results);
     report.niche_elites = static_cast<int>(spared_.size());
