@@ -14,6 +14,9 @@
 # PARAMS (default examples/params/study_best.json; examples/params/study_best_validation.json
 #   keeps each run's root by its own validation forests, docs/training.md),
 # VALIDATION_SEEDS (default 1000..1099): the forests that choose among the runs,
+# SELECT_SEEDS (default none): forests on which `tpg-explain select` first chooses each run's
+#   agent among the roots of its final population (instead of the root the run kept); keep them
+#   apart from VALIDATION_SEEDS and from the evaluation forests 0..99,
 # TEACHER (default none): a PPO model that shapes the training score (`train --teacher`,
 #   docs/training.md), with TEACHER_WEIGHT (default: the command's, 50), or TEACHER_STATES (the
 #   supervised form, `--teacher-states`) and TEACHER_EPSILON.
@@ -48,6 +51,10 @@ for seed in $SEEDS; do
     --generations "$GENERATIONS" --checkpoint "$OUT/checkpoints/$run" --resume "${INIT[@]}" "${TEACH[@]}" \
     -o "$OUT/agents/$run.json" --json > "$OUT/logs/$run.jsonl" 2> "$OUT/logs/$run.log"
   echo "$run: $(( $(date +%s) - start )) s, $THREADS threads" >> "$OUT/logs/wall_times.txt"
+  if [ -n "${SELECT_SEEDS:-}" ]; then
+    "$CLI" select "$OUT/checkpoints/$run/checkpoint.cbor" --env "examples/envs/$SETUP.json" \
+      --seeds "$SELECT_SEEDS" --threads "$THREADS" -o "$OUT/agents/$run.json" > "$OUT/logs/$run.select.txt"
+  fi
   "$CLI" eval "$OUT/agents/$run.json" --env "examples/envs/$SETUP.json" --seeds "$VALIDATION_SEEDS" \
     > "$OUT/logs/$run.validation.txt"
   acc=$(tail -n 1 "$OUT/logs/$run.validation.txt" | awk '{print $2+0}')
