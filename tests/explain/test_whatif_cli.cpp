@@ -86,7 +86,7 @@ TEST_F(WhatifCli, RobustnessAndWhyReportCertifiedRadii) {
 // --lidar-noise: the same figures at any thread count and on every run; sigma 0 is no noise.
 TEST(EvalNoiseCli, DeterministicPerSeedAndZeroIsNoNoise) {
   tpgx::testing::ScratchDir dir("eval_noise_cli");
-  // The bundled dynamic agent: small, so its file loads fast, and its episodes are short.
+  // The bundled dynamic agent on ten moving forests, where noise changes the outcomes.
   const std::string base = "eval " + word(example("agents/dynamic.json")) + " --env " +
                            word(example("envs/dynamic.json")) + " --seeds 0..9 --json";
   auto episodes = [&](const std::string& args) {
