@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <memory>
 #include <set>
 #include <thread>
 
@@ -52,6 +53,21 @@ TEST(Training, SameSeedSameAgentAtOneAndTwoThreads) {
   EXPECT_EQ(train_text(1, 6), train_text(2, 6));
 }
 
+// A run of make_setup(2) saved at generation 3 in dir/ck.cbor, and a run of make_setup(1)
+// resumed from that checkpoint.
+template <class MakeSetup>
+std::unique_ptr<tpg::Trainer> resumed_from_generation_3(MakeSetup make_setup, const fs::path& dir) {
+  fs::create_directories(dir);
+  {
+    tpg::Trainer t(make_setup(2));
+    for (int g = 0; g < 3; ++g) t.run_generation();
+    t.save_checkpoint(dir / "ck.cbor");
+  }
+  auto resumed = std::make_unique<tpg::Trainer>(make_setup(1));
+  resumed->load_checkpoint(dir / "ck.cbor");
+  return resumed;
+}
+
 // Runs `make_setup`'s training for 6 generations at 2 threads, checks 1 thread and a resume from
 // generation 3 (saved at 2 threads, continued at 1) give the same agent file, and returns it.
 template <class MakeSetup>
@@ -64,16 +80,9 @@ std::string deterministic_and_resumable(MakeSetup make_setup, const std::string&
   const std::string two_threads = text(2);
   EXPECT_EQ(text(1), two_threads) << name;
   const fs::path dir = fs::temp_directory_path() / ("tpgx_" + name + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  {
-    tpg::Trainer t(make_setup(2));
-    for (int g = 0; g < 3; ++g) t.run_generation();
-    t.save_checkpoint(dir / "ck.cbor");
-  }
-  tpg::Trainer resumed(make_setup(1));
-  resumed.load_checkpoint(dir / "ck.cbor");
-  for (int g = 3; g < 6; ++g) resumed.run_generation();
-  EXPECT_EQ(tpg::agent_file_text(resumed.best_agent()), two_threads) << name;
+  const auto resumed = resumed_from_generation_3(make_setup, dir);
+  for (int g = 3; g < 6; ++g) resumed->run_generation();
+  EXPECT_EQ(tpg::agent_file_text(resumed->best_agent()), two_threads) << name;
   // A checkpoint of the default rules' run is refused (its parameters differ).
   tpg::Trainer other(tiny_setup(1));
   EXPECT_THROW(other.load_checkpoint(dir / "ck.cbor"), ConfigError) << name;
@@ -145,17 +154,11 @@ TEST(Training, TrainingSeedsNeverFallInTheEvaluationRange) {
 
 TEST(Training, CheckpointResumeGivesTheSameAgent) {
   const fs::path dir = fs::temp_directory_path() / ("tpgx_resume_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  {
-    tpg::Trainer t(tiny_setup(2));
-    for (int g = 0; g < 3; ++g) t.run_generation();
-    t.save_checkpoint(dir / "ck.cbor");
-  }
-  tpg::Trainer resumed(tiny_setup(1));
-  resumed.load_checkpoint(dir / "ck.cbor");
-  EXPECT_EQ(resumed.generation(), 3);
-  for (int g = 3; g < 6; ++g) resumed.run_generation();
-  EXPECT_EQ(tpg::agent_file_text(resumed.best_agent()), train_text(2, 6));
+  const auto resumed =
+      resumed_from_generation_3([](int threads) { return tiny_setup(threads); }, dir);
+  EXPECT_EQ(resumed->generation(), 3);
+  for (int g = 3; g < 6; ++g) resumed->run_generation();
+  EXPECT_EQ(tpg::agent_file_text(resumed->best_agent()), train_text(2, 6));
   // A checkpoint of another run seed is refused.
   tpg::Trainer other(tiny_setup(1, 99));
   EXPECT_THROW(other.load_checkpoint(dir / "ck.cbor"), ConfigError);
