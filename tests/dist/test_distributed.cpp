@@ -54,7 +54,8 @@ testing::CliResult run_mpi(const ScratchDir& dir, int processes, const std::stri
 }
 
 // A small run of the study's parameters (a few seconds), in one of the three rule sets, or with
-// tpg-explain's search keys (tournament parents, action-profile niches, mirrored edges).
+// tpg-explain's search keys (tournament parents, action-profile niches, mirrored edges, crossover,
+// cubed fitness sharing).
 std::string write_params(const ScratchDir& dir, const std::string& variant) {
   tpg::TrainParams p = testing::small_study_params(40, 2, 300, 200);
   p.archivingProbability = 0.05;
@@ -72,6 +73,7 @@ std::string write_params(const ScratchDir& dir, const std::string& variant) {
     p.pTeamCrossover = 0.5;
     p.pProgramCrossover = 0.5;
     p.fitnessSharing = true;
+    p.fitnessSharingExponent = 3.0;
   }
   const fs::path path = dir / ("params_" + variant + ".json");
   write_file_atomic(path, tpg::train_params_to_json(p).dump());
