@@ -101,7 +101,8 @@ TEST(Params, ValidationKeysOnlyWithDoValidation) {
   EXPECT_EQ(rest, study_json);
   EXPECT_NE(params_error_of(R"({"nbValidationEpisodes": 0})").find("'nbValidationEpisodes'"),
             std::string::npos);
-  // The bundled dynamic agent's setting: the same with twice the population.
+  // The 576-root setting (issue 22's base; the bundled dynamic agent's runs add fitness
+  // sharing to it): the same with twice the population.
   TrainParams doubled = load_train_params(std::string(TPGX_SOURCE_DIR) +
                                           "/examples/params/study_best_validation_576_roots.json");
   EXPECT_EQ(doubled.tpg.nbRoots, 576);
