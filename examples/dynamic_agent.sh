@@ -14,16 +14,17 @@
 #   6. islands H: D's and E's final populations, 150 generations (run seed 117);
 #   7. islands G: the five sharing populations and the three 400-generation stages, 150
 #      generations (run seed 116);
-#   8. islands I: H's and G's final populations, 300 generations (run seed 118); the agent is
-#      the root of I's final population with the best accuracy on forests 3000..3499
-#      (`tpg-explain select`), forests no other step uses.
+#   8. islands I: H's and G's final populations, 300 generations, run seeds 118, 122 and 123;
+#      each run's agent is the root of its final population with the best accuracy on forests
+#      3000..3499 (`tpg-explain select`), forests no other step uses, and the kept agent is the
+#      one of the three with the best accuracy on 1000..1499 (run seed 122's).
 #
 #   examples/dynamic_agent.sh [CLI] [OUT_DIR]
 #
 # CLI defaults to build/cli/tpg-explain, OUT_DIR to build/dynamic-agent (no spaces in it);
 # THREADS (default: all cores) does not change the result. Writes OUT_DIR/dynamic.json, which is
-# byte for byte examples/agents/dynamic.json. About 80 minutes on one core; every stage resumes from
-# its checkpoints, so an interrupted run continues where it stopped.
+# byte for byte examples/agents/dynamic.json. About an hour and a half on one core; every stage
+# resumes from its checkpoints, so an interrupted run continues where it stopped.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 CLI=${1:-build/cli/tpg-explain}
@@ -61,7 +62,7 @@ for seed in 1 3 6; do
   long_stages+=("$(checkpoint "moving-rows-sharing-400-$seed")")
 done
 
-echo "== 5/8: islands E (the five and run 1's 400-generation stage, 300 generations, run seed 113)" >&2
+echo "== 5/8: islands E (the five and run 1's 400-generation stage, 300 generations, seed 113)" >&2
 FROM="${sharing[*]} $(checkpoint moving-rows-sharing-400-1)" SETUP=dynamic SEEDS=113 \
   GENERATIONS=300 TAG=dynamic-sharing-islands-e stage
 
@@ -73,9 +74,9 @@ echo "== 7/8: islands G (the five and the 400-generation stages, 150 generations
 FROM="${sharing[*]} ${long_stages[*]}" SETUP=dynamic SEEDS=116 GENERATIONS=150 \
   TAG=dynamic-sharing-islands-g stage
 
-echo "== 8/8: islands I (H and G, 300 generations, run seed 118), root chosen on 3000..3499" >&2
+echo "== 8/8: islands I (H and G, 300 generations, seeds 118 122 123), select on 3000..3499" >&2
 FROM="$(checkpoint dynamic-sharing-islands-h-117) $(checkpoint dynamic-sharing-islands-g-116)" \
-  SETUP=dynamic SEEDS=118 GENERATIONS=300 SELECT_SEEDS=3000..3499 TAG=dynamic-sharing-islands-i \
-  stage
-cp "$OUT/agents/dynamic-sharing-islands-i-118.json" "$OUT/dynamic.json"
+  SETUP=dynamic SEEDS="118 122 123" GENERATIONS=300 SELECT_SEEDS=3000..3499 \
+  TAG=dynamic-sharing-islands-i stage
+cp "$OUT/agents/dynamic-sharing-islands-i.json" "$OUT/dynamic.json"
 echo "wrote $OUT/dynamic.json" >&2
